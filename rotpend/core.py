@@ -1,0 +1,213 @@
+"""Numba core shared by statics and dynamics: the context array, Gauss-Legendre nodes
+on [0, eta_A], mode shapes at the nodes, kernel calls, and the constraint solve
+eta_A(q).
+
+The context ``ctx`` is one flat float64 array holding everything a kernel call needs
+(parameters, basis, quadrature rule) plus a private workspace, so that hot loops never
+allocate. Its layout::
+
+    ctx[0:HDR]      header (sizes, basis code, damping, hub section, warm start)
+    par             kernel parameter vector, layout derive.energies.PARAMS:
+                    (M, EI, rho, g, R, J, L, theta)
+    bpar            basis parameters (rotpend.modes.basis_parameters)
+    xi, wi          Gauss-Legendre nodes and weights on [-1, 1]
+    eta, wts        nodes mapped to [0, eta_A] and weights scaled by eta_A / 2
+    B               phi_i^(d) at the nodes, shape (3, N, n)
+    tip             phi_i^(d) at eta_A, shape (4, n)
+    out, x, xd      kernel output and argument scratch
+    scratch         for callers (SCRATCH floats)
+
+A context is private to one computation at a time: batch runs copy it per task.
+
+Integrals: int_0^eta_A f(eta) d eta = (eta_A / 2) sum_k w_k f(eta_A (1 + xi_k) / 2)
+(Gauss-Legendre, exact for polynomials of degree 2N - 1).
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from .modes import eval_modes
+
+HDR = 32
+# header slots
+H_N, H_NODES, H_CODE, H_NB, H_NX, H_NOUT = 0, 1, 2, 3, 4, 5
+H_CQ, H_CTH = 6, 7
+H_HUB0 = 8          # slots 8..23 belong to the dynamics layer (hub kind, profile, gains)
+H_HUB1 = 24
+H_EWARM = 24        # warm start for the eta_A Newton solve
+H_NSCR = 25
+SCRATCH = 64
+NPAR = 8
+P_M, P_EI, P_RHO, P_G, P_R, P_J, P_L, P_THETA = range(8)
+
+
+def gauss_legendre(nodes):
+    """Gauss-Legendre nodes and weights on [-1, 1] (numpy.polynomial.legendre.leggauss)."""
+    xi, wi = np.polynomial.legendre.leggauss(int(nodes))
+    return np.ascontiguousarray(xi), np.ascontiguousarray(wi)
+
+
+def ctx_size(n, N, nb, nx, nout):
+    """Length of a context array for n modes, N nodes, nb basis parameters."""
+    return HDR + NPAR + nb + 4 * N + 3 * N * n + 4 * n + nout + 2 * nx + SCRATCH
+
+
+def make_ctx(par, code, bpar, n, nodes, nx, nout, c_q=0.0, c_theta=0.0):
+    """Build a context array.
+
+    Parameters
+    ----------
+    par : array_like, shape (8,)
+        (M [kg], EI [N m^2], rho [kg/m], g [m/s^2], R [m], J [kg m^2], L [m], theta [rad]).
+    code, bpar : int, ndarray
+        Basis code and parameters (rotpend.modes.basis_parameters).
+    n, nodes : int
+        Number of modes and of Gauss-Legendre nodes.
+    nx : int
+        Number of kernel coordinates (n + 1, or n + 2 with a hub coordinate).
+    nout : int
+        Largest kernel output size used with this context.
+    c_q, c_theta : float
+        Damping coefficients (q row [N m s], theta row [N m s / rad]).
+    """
+    bpar = np.ascontiguousarray(bpar, dtype=np.float64)
+    nb = bpar.size
+    ctx = np.zeros(ctx_size(n, nodes, nb, nx, nout))
+    ctx[H_N], ctx[H_NODES], ctx[H_CODE], ctx[H_NB] = n, nodes, code, nb
+    ctx[H_NX], ctx[H_NOUT], ctx[H_CQ], ctx[H_CTH] = nx, nout, c_q, c_theta
+    ctx[H_NSCR] = SCRATCH
+    ctx[H_EWARM] = 0.9 * par[P_L]
+    o = HDR
+    ctx[o:o + NPAR] = par
+    o += NPAR
+    ctx[o:o + nb] = bpar
+    o += nb
+    xi, wi = gauss_legendre(nodes)
+    ctx[o:o + nodes] = xi
+    ctx[o + nodes:o + 2 * nodes] = wi
+    return ctx
+
+
+@njit(cache=True)
+def views(ctx):
+    """Views into a context: (par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch)."""
+    n = int(ctx[H_N])
+    N = int(ctx[H_NODES])
+    nb = int(ctx[H_NB])
+    nx = int(ctx[H_NX])
+    nout = int(ctx[H_NOUT])
+    o = HDR
+    par = ctx[o:o + NPAR]
+    o += NPAR
+    bpar = ctx[o:o + nb]
+    o += nb
+    xi = ctx[o:o + N]
+    o += N
+    wi = ctx[o:o + N]
+    o += N
+    eta = ctx[o:o + N]
+    o += N
+    wts = ctx[o:o + N]
+    o += N
+    B = ctx[o:o + 3 * N * n].reshape((3, N, n))
+    o += 3 * N * n
+    tip = ctx[o:o + 4 * n].reshape((4, n))
+    o += 4 * n
+    out = ctx[o:o + nout]
+    o += nout
+    x = ctx[o:o + nx]
+    o += nx
+    xd = ctx[o:o + nx]
+    o += nx
+    scratch = ctx[o:o + SCRATCH]
+    return par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch
+
+
+@njit(cache=True)
+def set_nodes(ctx, eA):
+    """Map the quadrature rule to [0, eA] and evaluate the mode shapes there."""
+    par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch = views(ctx)
+    n = int(ctx[H_N])
+    code = int(ctx[H_CODE])
+    L = par[P_L]
+    h = 0.5 * eA
+    for k in range(xi.shape[0]):
+        eta[k] = h * (1.0 + xi[k])
+        wts[k] = h * wi[k]
+    eval_modes(code, bpar, L, n, eta, B)
+    scratch[0] = eA
+    eval_modes(code, bpar, L, n, scratch[0:1], tip.reshape((4, 1, n)))
+
+
+@njit(cache=True)
+def call(kern, ctx, x, xd, out):
+    """Evaluate one generated kernel at (x, xd) into out (nodes set from x[n] = eta_A)."""
+    par, bpar, xi, wi, eta, wts, B, tip, _o, _x, _xd, scratch = views(ctx)
+    n = int(ctx[H_N])
+    set_nodes(ctx, x[n])
+    kern(x, xd, par, eta, wts, B, tip, out)
+
+
+@njit(cache=True)
+def call_same_nodes(kern, ctx, x, xd, out):
+    """Like :func:`call` but reuses the nodes of the previous call (same eta_A)."""
+    par, bpar, xi, wi, eta, wts, B, tip, _o, _x, _xd, scratch = views(ctx)
+    kern(x, xd, par, eta, wts, B, tip, out)
+
+
+@njit(cache=True)
+def solve_eta(kc, ctx, q, eA0, tol):
+    """eta_A solving the length constraint F(q, eta_A) = 0 (safeguarded Newton).
+
+    Parameters
+    ----------
+    kc : KernelType
+        The scene's ``constraint`` kernel (out = F, A_1..A_n, A_eta).
+    ctx : ndarray
+        Context.
+    q : ndarray (n,)
+        Modal amplitudes.
+    eA0 : float
+        Starting guess [m] (warm start); outside (0, L] the guess 0.9 L is used.
+    tol : float
+        Tolerance on |F| relative to L.
+
+    Returns
+    -------
+    eA : float
+        Tip radial coordinate [m], in (0, L]. F is increasing in eta_A (dF/deta_A =
+        w(eta_A) >= 1), F(0) = -L < 0 and F(L) >= 0, so the root is unique and
+        bracketed by [0, L]; Newton steps leaving the bracket are replaced by bisection.
+    """
+    par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch = views(ctx)
+    n = int(ctx[H_N])
+    L = par[P_L]
+    for i in range(n):
+        x[i] = q[i]
+    for i in range(n + 1, x.shape[0]):
+        x[i] = par[P_THETA]
+    lo = 0.0
+    hi = L
+    e = eA0
+    if not (e > 0.0 and e <= L):
+        e = 0.9 * L
+    for it in range(100):
+        x[n] = e
+        call(kc, ctx, x, xd, out)
+        F = out[0]
+        dF = out[n + 1]
+        if F > 0.0:
+            hi = e
+        else:
+            lo = e
+        if abs(F) <= tol * L:
+            break
+        en = e - F / dF
+        if not (en > lo and en < hi):
+            en = 0.5 * (lo + hi)
+        if abs(en - e) <= 1e-16 * L:
+            e = en
+            break
+        e = en
+    return e

@@ -1,0 +1,388 @@
+"""Numba core of the statics: the reduced potential on the constraint manifold, its
+derivatives, equilibrium Newton solves, the branch of equilibria and its folds.
+
+Reduced potential (model-notes item 6): V(q, theta) = U(q, eta_A(q), theta) with
+eta_A(q) solving F(q, eta_A) = 0. With lambda = G_eta / A_eta (the static multiplier),
+Z = [I; -A_q / A_eta] (a basis of the constraint's tangent space):
+
+    dV/dq      = G_q - lambda A_q                         (so A1 G2 - A2 G1 = -A2 dV/dq)
+    d2V/dq2    = Z^T (H_U - lambda H_F) Z                 (the reduced Hessian, exact on
+                                                           the manifold, not only at rest)
+    d(dV/dq)/dtheta = dG_q/dtheta - (dG_eta/dtheta / A_eta) A_q
+
+An equilibrium solves dV/dq = 0; it is stable when the reduced Hessian is positive
+definite; a fold (saddle node) has in addition det(d2V/dq2) = 0.
+
+Branch parametrisation: the first-mode branch of equilibria is single valued in q_1
+(as the elastica's is in its tip angle), so it is followed with q_1 as the parameter,
+solving for (q_2..q_n, theta): this passes through the folds without the turning
+points a theta-parametrised continuation meets there.
+
+The static kernel's output layout (derive/equations.py, hub "static"), mc = n + 1:
+U, G[mc], G_theta, H_U[mc*mc], dG_dtheta[mc], F, A[mc], H_F[mc*mc].
+"""
+from __future__ import annotations
+
+import numpy as np
+from numba import float64, int64, njit, types
+
+from .core import H_EWARM, H_N, P_G, P_L, P_M, P_THETA, call, solve_eta, views
+from .linalg import det_small, is_positive_definite, solve_inplace
+from .nbtypes import A1, A2, KernelType
+
+# res layout of `reduced`
+R_EA, R_V, R_HOLD, R_LAM, R_ZA, R_STABLE, R_DET, R_WA = 0, 1, 2, 3, 4, 5, 6, 7
+R_DV = 8
+
+
+def res_size(n):
+    """Length of the `reduced` result vector for n modes."""
+    return R_DV + 2 * n + n * n
+
+
+@njit(cache=True)
+def _offsets(n):
+    mc = n + 1
+    oG = 1
+    oGth = 1 + mc
+    oHU = oGth + 1
+    odG = oHU + mc * mc
+    oF = odG + mc
+    oA = oF + 1
+    oHF = oA + mc
+    return oG, oGth, oHU, odG, oF, oA, oHF
+
+
+@njit(cache=True)
+def reduced(ks, kc, ctx, q, theta, res):
+    """Reduced potential and its derivatives at (q, theta), into res.
+
+    res = [eta_A, V, hold torque G_theta, lambda, zeta_A, stable, det(H),
+           A_eta = w(eta_A), dV/dq (n), d(dV/dq)/dtheta (n), H (n*n, row major)]
+    Units: V [J], dV/dq [J], H [J], hold torque [N m], eta_A and zeta_A [m].
+    """
+    par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch = views(ctx)
+    n = int(ctx[H_N])
+    mc = n + 1
+    par[P_THETA] = theta
+    eA = solve_eta(kc, ctx, q, ctx[H_EWARM], 1e-15)
+    ctx[H_EWARM] = eA
+    for i in range(n):
+        x[i] = q[i]
+    x[n] = eA
+    call(ks, ctx, x, xd, out)
+    oG, oGth, oHU, odG, oF, oA, oHF = _offsets(n)
+    Ae = out[oA + n]
+    lam = out[oG + n] / Ae
+    res[R_EA] = eA
+    res[R_V] = out[0]
+    res[R_HOLD] = out[oGth]
+    res[R_LAM] = lam
+    res[R_WA] = Ae
+    za = 0.0
+    for i in range(n):
+        za += tip[0, i] * q[i]
+    res[R_ZA] = za
+    oDV = R_DV
+    oDT = R_DV + n
+    oH = R_DV + 2 * n
+    dGe = out[odG + n] / Ae
+    for i in range(n):
+        res[oDV + i] = out[oG + i] - lam * out[oA + i]
+        res[oDT + i] = out[odG + i] - dGe * out[oA + i]
+    # K = H_U - lam H_F ; Hred = Z^T K Z with Z = [I; z], z_j = -A_j / A_e
+    K = np.empty((mc, mc))
+    for a in range(mc):
+        for b in range(mc):
+            K[a, b] = out[oHU + a * mc + b] - lam * out[oHF + a * mc + b]
+    H = np.empty((n, n))
+    for i in range(n):
+        zi = -out[oA + i] / Ae
+        for j in range(n):
+            zj = -out[oA + j] / Ae
+            H[i, j] = K[i, j] + zi * K[n, j] + zj * K[i, n] + zi * zj * K[n, n]
+            res[oH + i * n + j] = H[i, j]
+    work = np.empty((n, n))
+    res[R_DET] = det_small(H, work)
+    res[R_STABLE] = 1.0 if is_positive_definite(H, work) else 0.0
+
+
+@njit(cache=True)
+def _energy_scale(ctx):
+    par = views(ctx)[0]
+    s = par[P_M] * par[P_G] * par[P_L]
+    return s if s > 0.0 else 1.0
+
+
+@njit(cache=True)
+def slow_point(ks, kc, ctx, q, theta, res, maxit):
+    """With q[0] fixed, solve dV/dq_i = 0 for i >= 1 (Newton on q[1:]); res at the end.
+    Returns True when converged (always True for one mode)."""
+    n = q.shape[0]
+    reduced(ks, kc, ctx, q, theta, res)
+    if n == 1:
+        return True
+    m = n - 1
+    scale = _energy_scale(ctx)
+    J = np.empty((m, m))
+    r = np.empty(m)
+    for it in range(maxit):
+        err = 0.0
+        for i in range(m):
+            r[i] = -res[R_DV + 1 + i]
+            err = max(err, abs(r[i]))
+            for j in range(m):
+                J[i, j] = res[R_DV + 2 * n + (i + 1) * n + (j + 1)]
+        if err <= 1e-14 * scale:
+            return True
+        if not solve_inplace(J, r):
+            return False
+        for i in range(m):
+            q[1 + i] += r[i]
+        reduced(ks, kc, ctx, q, theta, res)
+    return False
+
+
+@njit(cache=True)
+def slow_slope(res, n):
+    """Total derivative of dV/dq_1 along the slow curve (Schur complement of H)."""
+    oH = R_DV + 2 * n
+    h11 = res[oH]
+    if n == 1:
+        return h11
+    m = n - 1
+    J = np.empty((m, m))
+    v = np.empty(m)
+    for i in range(m):
+        v[i] = res[oH + (i + 1) * n]
+        for j in range(m):
+            J[i, j] = res[oH + (i + 1) * n + (j + 1)]
+    w = v.copy()
+    if not solve_inplace(J, w):
+        return h11
+    s = h11
+    for i in range(m):
+        s -= res[oH + (i + 1)] * w[i]
+    return s
+
+
+@njit(float64(KernelType, KernelType, A1, A1, float64, A1, int64), cache=True)
+def branch_point(ks, kc, ctx, q, theta, res, maxit):
+    """With q[0] fixed, solve dV/dq = 0 for (q[1:], theta) by Newton, starting from
+    (q[1:], theta). Returns theta [rad] (NaN when Newton fails); res at the solution."""
+    n = q.shape[0]
+    scale = _energy_scale(ctx)
+    J = np.empty((n, n))
+    r = np.empty(n)
+    th = theta
+    for it in range(maxit):
+        reduced(ks, kc, ctx, q, th, res)
+        err = 0.0
+        for i in range(n):
+            r[i] = -res[R_DV + i]
+            err = max(err, abs(r[i]))
+            for j in range(n - 1):
+                J[i, j] = res[R_DV + 2 * n + i * n + (j + 1)]
+            J[i, n - 1] = res[R_DV + n + i]
+        if err <= 1e-14 * scale:
+            return th
+        if not solve_inplace(J, r):
+            return np.nan
+        for j in range(n - 1):
+            q[1 + j] += r[j]
+        step = r[n - 1]
+        if step > 0.5:
+            step = 0.5
+        elif step < -0.5:
+            step = -0.5
+        th += step
+    return np.nan
+
+
+@njit(types.void(KernelType, KernelType, A1, A2, float64, A1, A1, A1, A1), cache=True)
+def scan(ks, kc, ctx, Q, theta, g, dg, ok, eA):
+    """Along the slow curve at fixed theta: Q[k, 0] given (q_1 grid), Q[k, 1:] filled
+    (warm-started from the previous point); g = dV/dq_1, dg its total slope."""
+    n = Q.shape[1]
+    q = np.empty(n)
+    res = np.empty(R_DV + 2 * n + n * n)
+    for i in range(1, n):
+        q[i] = 0.0
+    for k in range(Q.shape[0]):
+        q[0] = Q[k, 0]
+        good = slow_point(ks, kc, ctx, q, theta, res, 50)
+        for i in range(n):
+            Q[k, i] = q[i]
+        g[k] = res[R_DV]
+        dg[k] = slow_slope(res, n)
+        ok[k] = 1.0 if good else 0.0
+        eA[k] = res[R_EA]
+
+
+@njit(int64(KernelType, KernelType, A1, A1, float64, A1, int64), cache=True)
+def newton_eq(ks, kc, ctx, q, theta, res, maxit):
+    """Full Newton on dV/dq(q) = 0 at fixed theta, q updated in place (damped by a
+    backtracking line search on |dV/dq|). Returns the iteration count, or -1."""
+    n = q.shape[0]
+    scale = _energy_scale(ctx)
+    J = np.empty((n, n))
+    r = np.empty(n)
+    qt = np.empty(n)
+    reduced(ks, kc, ctx, q, theta, res)
+    for it in range(maxit):
+        err = 0.0
+        for i in range(n):
+            r[i] = -res[R_DV + i]
+            err = max(err, abs(r[i]))
+            for j in range(n):
+                J[i, j] = res[R_DV + 2 * n + i * n + j]
+        if err <= 1e-13 * scale:
+            return it
+        if not solve_inplace(J, r):
+            return -1
+        t = 1.0
+        for ls in range(30):
+            for i in range(n):
+                qt[i] = q[i] + t * r[i]
+            reduced(ks, kc, ctx, qt, theta, res)
+            e2 = 0.0
+            for i in range(n):
+                e2 = max(e2, abs(res[R_DV + i]))
+            if e2 < err or t < 1e-6:
+                break
+            t *= 0.5
+        for i in range(n):
+            q[i] = qt[i]
+    return -1
+
+
+@njit(types.void(KernelType, KernelType, A1, A2, A1, A2, A1), cache=True)
+def branch(ks, kc, ctx, Q, TH, RES, ok):
+    """The branch of equilibria parametrised by q_1 = Q[k, 0]: fills Q[k, 1:], TH[k]
+    (hub angle, rad) and RES[k] (the `reduced` vector). TH[0] is the initial guess."""
+    n = Q.shape[1]
+    q = np.empty(n)
+    for i in range(n):
+        q[i] = Q[0, i]
+    th = TH[0]
+    for k in range(Q.shape[0]):
+        q[0] = Q[k, 0]
+        t = branch_point(ks, kc, ctx, q, th, RES[k], 40)
+        if np.isfinite(t):
+            th = t
+            ok[k] = 1.0
+        else:
+            ok[k] = 0.0
+        TH[k] = t
+        for i in range(n):
+            Q[k, i] = q[i]
+
+
+@njit(float64(KernelType, KernelType, A1, float64, float64, A1, float64, A1), cache=True)
+def fold_on_branch(ks, kc, ctx, qa, qb, q, theta, res):
+    """Refine a fold bracketed by q_1 in [qa, qb] (det of the reduced Hessian changes
+    sign) with the Illinois method on det along the branch. q and theta: a branch
+    point near the bracket (warm start), updated. Returns the fold's theta [rad]."""
+    n = q.shape[0]
+    q[0] = qa
+    th = branch_point(ks, kc, ctx, q, theta, res, 40)
+    fa = res[R_DET]
+    qsave = q.copy()
+    q[0] = qb
+    thb = branch_point(ks, kc, ctx, q, th, res, 40)
+    fb = res[R_DET]
+    a, b = qa, qb
+    tha = th
+    side = 0
+    thc = thb
+    for it in range(200):
+        c = (a * fb - b * fa) / (fb - fa)
+        if not (c > min(a, b) and c < max(a, b)):
+            c = 0.5 * (a + b)
+        q[0] = c
+        thc = branch_point(ks, kc, ctx, q, 0.5 * (tha + thb), res, 40)
+        fc = res[R_DET]
+        if fc == 0.0 or abs(b - a) < 1e-15 * (1.0 + abs(c)):
+            break
+        if (fc > 0) == (fb > 0):
+            b, fb, thb = c, fc, thc
+            if side == 1:
+                fa *= 0.5
+            side = 1
+        else:
+            a, fa, tha = c, fc, thc
+            if side == -1:
+                fb *= 0.5
+            side = -1
+        if abs(b - a) < 1e-14 * (1.0 + abs(c)):
+            break
+    return thc
+
+
+@njit(int64(KernelType, KernelType, A1, A1, A1, int64), cache=True)
+def fold_direct(ks, kc, ctx, z, res, maxit):
+    """Direct fold solve: Newton on the extended system dV/dq(q, theta) = 0,
+    det(d2V/dq2)(q, theta) = 0 for z = (q_1..q_n, theta), in place. The derivatives of
+    det are taken by central differences (step 1e-6); the others are analytic.
+    Returns the iteration count or -1."""
+    n = z.shape[0] - 1
+    q = np.empty(n)
+    qp = np.empty(n)
+    resp = np.empty(res.shape[0])
+    J = np.empty((n + 1, n + 1))
+    r = np.empty(n + 1)
+    scale = _energy_scale(ctx)
+    for it in range(maxit):
+        for i in range(n):
+            q[i] = z[i]
+        th = z[n]
+        reduced(ks, kc, ctx, q, th, res)
+        d0 = res[R_DET]
+        err = 0.0
+        for i in range(n):
+            r[i] = -res[R_DV + i]
+            err = max(err, abs(r[i]) / scale)
+            for j in range(n):
+                J[i, j] = res[R_DV + 2 * n + i * n + j]
+            J[i, n] = res[R_DV + n + i]
+        r[n] = -d0
+        err = max(err, abs(d0) / scale**n)
+        # d det / d z by central differences
+        for j in range(n + 1):
+            hstep = 1e-6
+            for i in range(n):
+                qp[i] = q[i]
+            if j < n:
+                qp[j] += hstep
+                reduced(ks, kc, ctx, qp, th, resp)
+                dp = resp[R_DET]
+                qp[j] -= 2 * hstep
+                reduced(ks, kc, ctx, qp, th, resp)
+                dm = resp[R_DET]
+            else:
+                reduced(ks, kc, ctx, qp, th + hstep, resp)
+                dp = resp[R_DET]
+                reduced(ks, kc, ctx, qp, th - hstep, resp)
+                dm = resp[R_DET]
+            J[n, j] = (dp - dm) / (2 * hstep)
+        if err <= 1e-13:
+            reduced(ks, kc, ctx, q, th, res)
+            return it
+        if not solve_inplace(J, r):
+            return -1
+        small = True
+        for i in range(n + 1):
+            z[i] += r[i]
+            if abs(r[i]) > 1e-15 * (1.0 + abs(z[i])):
+                small = False
+        if small:
+            reduced(ks, kc, ctx, z[:n].copy(), z[n], res)
+            return it
+    return -1
+
+
+@njit(types.void(KernelType, KernelType, A1, A2, float64, A2), cache=True)
+def reduced_many(ks, kc, ctx, Q, theta, RES):
+    """`reduced` at many q (rows of Q), warm-starting the constraint solve."""
+    for k in range(Q.shape[0]):
+        reduced(ks, kc, ctx, Q[k], theta, RES[k])
