@@ -4,8 +4,17 @@ SymPy derives the constrained Lagrange equations from the energies (derive/), pr
 them as Numba kernels (generated/, installed as rotpend.generated), and this runtime
 uses them for equilibria, folds, continuation and dynamics. Angles are radians and
 all quantities SI throughout the API.
-"""
-from .params import ModelAssumptionWarning, Params
 
-__all__ = ["Params", "ModelAssumptionWarning"]
+>>> from rotpend import paper_model
+>>> m = paper_model()
+>>> [e.stable for e in m.equilibria(0.0)]
+[True, False, True]
+"""
+from . import elastica
+from .model import Equilibrium, Fold, Model, SCurve
+from .params import ModelAssumptionWarning, Params
+from .presets import calibrate, paper_model, paper_params
+
+__all__ = ["Params", "ModelAssumptionWarning", "Model", "Equilibrium", "Fold", "SCurve",
+           "elastica", "paper_model", "paper_params", "calibrate"]
 __version__ = "0.1.0"

@@ -196,11 +196,11 @@ class Model:
         s = p.M * p.g * p.L
         return s if s > 0 else 1.0
 
-    MAX_TIP_TANGENT = math.radians(87.0)
+    MAX_TIP_TANGENT = math.radians(80.0)
 
     def _q1_range(self):
         """|q_1| range of the scans: up to where the tip tangent (relative to e_n) of the
-        single-mode shape q = (q_1, 0, ..) reaches 87 deg. The eta-parametrised beam
+        single-mode shape q = (q_1, 0, ..) reaches 80 deg. The eta-parametrised beam
         cannot fold back past 90 deg (model-notes), so nothing physical lies beyond."""
         wmax = 1.0 / math.cos(self.MAX_TIP_TANGENT)
         lo, hi = 0.0, 0.5
@@ -220,7 +220,7 @@ class Model:
     def _grid(self, qm, npts):
         """q_1 grid on [-qm, qm], denser near 0 (where the branch turns fastest)."""
         u = np.linspace(-1.0, 1.0, npts)
-        return qm * np.sinh(2.5 * u) / math.sinh(2.5)
+        return qm * np.sinh(3.0 * u) / math.sinh(3.0)
 
     # ------------------------------------------------------------------ statics API
     def potential(self, q, theta):
@@ -279,9 +279,11 @@ class Model:
             residual=float(np.max(np.abs(d["dV"]))) / self._energy_scale(),
             multiplier=d["multiplier"])
 
-    def _scan(self, grid, theta):
+    def _scan(self, grid, theta, guess=None):
         n = self.modes
         Q = np.zeros((len(grid), n))
+        if guess is not None:
+            Q[0, 1:] = guess[1:]
         Q[:, 0] = grid
         g = np.empty(len(grid)); dg = np.empty(len(grid))
         ok = np.empty(len(grid)); eA = np.empty(len(grid))
@@ -306,11 +308,13 @@ class Model:
         grid = self._grid(qm, npts)
         Q, g, dg, ok = self._scan(grid, theta)
 
+        guess = [Q[0]]
+
         def gfun(q1):
-            return self._scan(np.array([q1]), theta)[1][0]
+            return self._scan(np.array([q1]), theta, guess[0])[1][0]
 
         def dgfun(q1):
-            return self._scan(np.array([q1]), theta)[2][0]
+            return self._scan(np.array([q1]), theta, guess[0])[2][0]
 
         from scipy.optimize import brentq
 
@@ -320,6 +324,7 @@ class Model:
             if not (ok[k] and ok[k + 1]):
                 continue
             a, b = grid[k], grid[k + 1]
+            guess[0] = Q[k]
             if g[k] == 0.0:
                 roots.append(a)
             if g[k] * g[k + 1] < 0:
@@ -336,11 +341,12 @@ class Model:
         if g[-1] == 0.0:
             roots.append(grid[-1])
         for a, b in brackets:
-            roots.append(brentq(gfun, a, b, xtol=1e-15, rtol=8.9e-16, maxiter=200))
+            guess[0] = Q[np.searchsorted(grid, a)]
+            roots.append((brentq(gfun, a, b, xtol=1e-15, rtol=8.9e-16, maxiter=200), guess[0]))
         eqs = []
         res = np.empty(self._nres)
-        for r in roots:
-            Qr = self._scan(np.array([r]), theta)[0][0].copy()
+        for r, gs in [(r, Q[np.searchsorted(grid, r) - 1]) if np.isscalar(r) else r for r in roots]:
+            Qr = self._scan(np.array([r]), theta, gs)[0][0].copy()
             sc.newton_eq(self._ks, self._kc, self._ctx, Qr, theta, res, 50)
             eq = self._make_eq(Qr, theta)
             if not any(np.allclose(eq.q, e.q, atol=1e-9, rtol=0) for e in eqs):
@@ -446,3 +452,25 @@ class Model:
             m = self.with_params(self.params.replace(M=r * Mcr))
             out[i] = m.critical_angle(method=method)
         return out
+
+    # ------------------------------------------------------------------ dynamics API
+    # (implemented in rotpend.dynamics and rotpend.linearize; thin delegations here)
+    def simulate(self, t_end, q0, qdot0=0.0, **kwargs):
+        """Simulate the pendulum; see :func:`rotpend.dynamics.simulate`."""
+        from .dynamics import simulate
+        return simulate(self, t_end, q0, qdot0, **kwargs)
+
+    def simulate_many(self, t_end, q0s, qdot0s=0.0, **kwargs):
+        """Many simulations in parallel; see :func:`rotpend.dynamics.simulate_many`."""
+        from .dynamics import simulate_many
+        return simulate_many(self, t_end, q0s, qdot0s, **kwargs)
+
+    def basins(self, theta, q0_range, qdot0_range, **kwargs):
+        """Basin-of-attraction map at a locked hub angle; see :func:`rotpend.dynamics.basins`."""
+        from .dynamics import basins
+        return basins(self, theta, q0_range, qdot0_range, **kwargs)
+
+    def linearize(self, equilibrium, hub="driven", **kwargs):
+        """State-space linearisation at an equilibrium; see :func:`rotpend.linearize.linearize`."""
+        from .linearize import linearize
+        return linearize(self, equilibrium, hub=hub, **kwargs)

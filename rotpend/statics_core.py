@@ -126,6 +126,7 @@ def slow_point(ks, kc, ctx, q, theta, res, maxit):
     scale = _energy_scale(ctx)
     J = np.empty((m, m))
     r = np.empty(m)
+    qs = np.empty(m)
     for it in range(maxit):
         err = 0.0
         for i in range(m):
@@ -137,9 +138,23 @@ def slow_point(ks, kc, ctx, q, theta, res, maxit):
             return True
         if not solve_inplace(J, r):
             return False
+        # damped step: at most 0.25 per amplitude, halved until |dV/dq_rest| decreases
+        big = 0.0
         for i in range(m):
-            q[1 + i] += r[i]
-        reduced(ks, kc, ctx, q, theta, res)
+            big = max(big, abs(r[i]))
+        t = 1.0 if big <= 0.25 else 0.25 / big
+        for i in range(m):
+            qs[i] = q[1 + i]
+        for ls in range(20):
+            for i in range(m):
+                q[1 + i] = qs[i] + t * r[i]
+            reduced(ks, kc, ctx, q, theta, res)
+            e2 = 0.0
+            for i in range(m):
+                e2 = max(e2, abs(res[R_DV + 1 + i]))
+            if e2 < err:
+                break
+            t *= 0.5
     return False
 
 
@@ -202,12 +217,13 @@ def branch_point(ks, kc, ctx, q, theta, res, maxit):
 @njit(types.void(KernelType, KernelType, A1, A2, float64, A1, A1, A1, A1), cache=True)
 def scan(ks, kc, ctx, Q, theta, g, dg, ok, eA):
     """Along the slow curve at fixed theta: Q[k, 0] given (q_1 grid), Q[k, 1:] filled
-    (warm-started from the previous point); g = dV/dq_1, dg its total slope."""
+    (Q[0, 1:] is the initial guess, then warm-started from the previous point);
+    g = dV/dq_1, dg its total slope."""
     n = Q.shape[1]
     q = np.empty(n)
     res = np.empty(R_DV + 2 * n + n * n)
     for i in range(1, n):
-        q[i] = 0.0
+        q[i] = Q[0, i]
     for k in range(Q.shape[0]):
         q[0] = Q[k, 0]
         good = slow_point(ks, kc, ctx, q, theta, res, 50)
