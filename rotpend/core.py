@@ -125,9 +125,7 @@ def views(ctx):
 
 
 @njit(cache=True)
-def set_nodes(ctx, eA):
-    """Map the quadrature rule to [0, eA] and evaluate the mode shapes there."""
-    par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch = views(ctx)
+def _fill_nodes(ctx, eA, par, bpar, xi, wi, eta, wts, B, tip, scratch):
     n = int(ctx[H_N])
     code = int(ctx[H_CODE])
     L = par[P_L]
@@ -141,11 +139,18 @@ def set_nodes(ctx, eA):
 
 
 @njit(cache=True)
+def set_nodes(ctx, eA):
+    """Map the quadrature rule to [0, eA] and evaluate the mode shapes there."""
+    par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch = views(ctx)
+    _fill_nodes(ctx, eA, par, bpar, xi, wi, eta, wts, B, tip, scratch)
+
+
+@njit(cache=True)
 def call(kern, ctx, x, xd, out):
     """Evaluate one generated kernel at (x, xd) into out (nodes set from x[n] = eta_A)."""
     par, bpar, xi, wi, eta, wts, B, tip, _o, _x, _xd, scratch = views(ctx)
     n = int(ctx[H_N])
-    set_nodes(ctx, x[n])
+    _fill_nodes(ctx, x[n], par, bpar, xi, wi, eta, wts, B, tip, scratch)
     kern(x, xd, par, eta, wts, B, tip, out)
 
 
@@ -206,7 +211,7 @@ def solve_eta(kc, ctx, q, eA0, tol):
         en = e - F / dF
         if not (en > lo and en < hi):
             en = 0.5 * (lo + hi)
-        if abs(en - e) <= 1e-16 * L:
+        if abs(en - e) <= 4e-16 * e:
             e = en
             break
         e = en

@@ -136,6 +136,7 @@ class Model:
         self._kc = self._static.constraint
         self._nres = sc.res_size(self.modes)
         self._ctx = self._make_ctx(len(self._static.OUTPUTS["statics"]), self.modes + 1)
+        self._qmax = None
 
     # ------------------------------------------------------------------ plumbing
     def _par(self, theta=0.0):
@@ -150,8 +151,7 @@ class Model:
     def with_params(self, params: Params) -> "Model":
         """The same discretisation for other parameters."""
         return Model(params, self.basis, self.modes, self.nodes, self.beam_gravity,
-                     kbar=self._bpar[0] if self.basis == "loaded" else None,
-                     beta_L=self._bpar[1:] if self.basis == "loaded" else None)
+                     **self._basis_kw())
 
     def __repr__(self):
         return (f"Model(basis={self.basis!r}, modes={self.modes}, nodes={self.nodes}, "
@@ -201,21 +201,12 @@ class Model:
     def _q1_range(self):
         """|q_1| range of the scans: up to where the tip tangent (relative to e_n) of the
         single-mode shape q = (q_1, 0, ..) reaches 80 deg. The eta-parametrised beam
-        cannot fold back past 90 deg (model-notes), so nothing physical lies beyond."""
-        wmax = 1.0 / math.cos(self.MAX_TIP_TANGENT)
-        lo, hi = 0.0, 0.5
-        z = np.zeros(self.modes - 1)
-        for _ in range(60):
-            if self.reduced(np.r_[hi, z], 0.0)["w_A"] >= wmax:
-                break
-            lo, hi = hi, 2 * hi
-        for _ in range(40):
-            mid = 0.5 * (lo + hi)
-            if self.reduced(np.r_[mid, z], 0.0)["w_A"] >= wmax:
-                hi = mid
-            else:
-                lo = mid
-        return hi
+        cannot fold back past 90 deg (model-notes), so nothing physical lies beyond.
+        Computed once per model."""
+        if self._qmax is None:
+            wmax = 1.0 / math.cos(self.MAX_TIP_TANGENT)
+            self._qmax = sc.q1_range(self._ks, self._kc, self._ctx, self.modes, wmax)
+        return self._qmax
 
     def _grid(self, qm, npts):
         """q_1 grid on [-qm, qm], denser near 0 (where the branch turns fastest)."""
@@ -403,13 +394,20 @@ class Model:
                 folds.append(Fold(theta=th, q=q.copy(), eta_A=res[sc.R_EA], zeta_A=res[sc.R_ZA]))
         return folds
 
-    def folds(self, npts=81):
-        """All folds (saddle nodes) of the first-mode branch, by continuation."""
-        qm = self._q1_range()
-        sc_ = self.scurve(-math.pi, math.pi, npts=npts, q_max=qm)
-        return sc_.folds
+    def folds(self, npts=41, side=0):
+        """All folds (saddle nodes) of the first-mode branch, by continuation.
 
-    def critical_angle(self, method="continuation", npts=81):
+        The branch is followed from q_1 = 0 outwards on ``npts`` points per side (``side``
+        0: both halves; -1 / +1: the half with q_1 < 0 / > 0); each sign change of
+        det(d2V/dq2) is refined on the branch (Illinois method).
+        """
+        n = self.modes
+        F = np.empty((8, 3 + n))
+        k = sc.find_folds(self._ks, self._kc, self._ctx, n, npts, self._q1_range(), side, F)
+        return sorted((Fold(theta=F[i, 0], q=F[i, 3:].copy(), eta_A=F[i, 1], zeta_A=F[i, 2])
+                       for i in range(k)), key=lambda f: f.theta)
+
+    def critical_angle(self, method="continuation", npts=17):
         """The critical hub angle theta_0 > 0 [rad]: the fold (saddle node) beyond which
         only one equilibrium remains.
 
@@ -427,7 +425,10 @@ class Model:
         """
         if method not in ("continuation", "direct"):
             raise ValueError(f"method must be 'continuation' or 'direct', got {method!r}")
-        fl = [f for f in self.folds(npts) if f.theta > 0]
+        # by the symmetry (q, theta) -> (-q, -theta) one half of the branch carries the
+        # fold at +theta_0; look there first
+        fl = [f for f in self.folds(npts, side=-1) if f.theta > 0] or \
+            [f for f in self.folds(npts, side=1) if f.theta > 0]
         if not fl:
             raise ValueError(
                 f"no fold: M / M_cr = {self.params.load_ratio:.6g} must exceed 1 for the "
@@ -452,6 +453,53 @@ class Model:
             m = self.with_params(self.params.replace(M=r * Mcr))
             out[i] = m.critical_angle(method=method)
         return out
+
+    def shape(self, eq, theta=None, npts=201, frame="global"):
+        """The beam's centre line for an equilibrium (or any q on the constraint).
+
+        Parameters
+        ----------
+        eq : Equilibrium or array_like (n,)
+            An equilibrium, or modal amplitudes q (then ``theta`` is needed).
+        theta : float, optional
+            Hub angle [rad] (taken from ``eq`` when it is an Equilibrium).
+        npts : int
+            Points along eta in [0, eta_A].
+        frame : {"global", "local"}
+            "global": (x, y) with x = (R + eta) sin th + zeta cos th,
+            y = (R + eta) cos th - zeta sin th (paper, section Elastica); "local": (eta, zeta).
+
+        Returns
+        -------
+        (ndarray, ndarray)
+            Coordinates [m].
+        """
+        from .modes import mode_shapes
+
+        if isinstance(eq, Equilibrium):
+            q, theta, eA = eq.q, eq.theta, eq.eta_A
+        else:
+            if theta is None:
+                raise ValueError("theta is required when eq is an array of modal amplitudes")
+            q = self._q(eq)
+            theta = self._theta(theta)
+            eA = self.reduced(q, theta)["eta_A"]
+        if frame not in ("global", "local"):
+            raise ValueError(f"frame must be 'global' or 'local', got {frame!r}")
+        npts = _check_int("npts", npts, 2, 10**6)
+        eta = np.linspace(0.0, eA, npts)
+        zeta = mode_shapes(self.basis, self.modes, self.params.L, eta, derivatives=0,
+                           **self._basis_kw())[0] @ q
+        if frame == "local":
+            return eta, zeta
+        R = self.params.R
+        c, s_ = math.cos(theta), math.sin(theta)
+        return (R + eta) * s_ + zeta * c, (R + eta) * c - zeta * s_
+
+    def _basis_kw(self):
+        if self.basis == "loaded":
+            return {"kbar": float(self._bpar[0]), "beta_L": self._bpar[1:].copy()}
+        return {}
 
     # ------------------------------------------------------------------ dynamics API
     # (implemented in rotpend.dynamics and rotpend.linearize; thin delegations here)

@@ -109,8 +109,12 @@ def paper_params() -> Params:
     return _strip(PAPER_THICKNESS)
 
 
-def paper_model(nodes=64, **kw):
-    """The paper's model: paper_params(), buckling basis, one mode, beam gravity off."""
+def paper_model(nodes=16, **kw):
+    """The paper's model: paper_params(), buckling basis, one mode, beam gravity off.
+
+    16 Gauss-Legendre nodes: theta_0 is converged there to 1e-12 deg (the calibration
+    itself used 64; see docs/accuracy-speed.md).
+    """
     from .model import Model
 
     kw.setdefault("basis", "buckling")

@@ -8,6 +8,7 @@ is due. In an installed copy without derive/ nothing is checked.
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import warnings
 from pathlib import Path
@@ -27,6 +28,17 @@ def derive_dir() -> Path | None:
 
 def expected_hash(scene: dict, ddir: Path) -> str:
     """sha256 of the derive sources and the scene, as the generator computes it."""
+    return _expected_hash(scene["modes"], scene["hub"], bool(scene["beam_gravity"]), ddir,
+                          _sources_stamp(ddir))
+
+
+def _sources_stamp(ddir: Path):
+    return tuple((p.name, p.stat().st_mtime_ns, p.stat().st_size) for p in sorted(ddir.glob("*.py")))
+
+
+@functools.lru_cache(maxsize=256)
+def _expected_hash(modes, hub, beam_gravity, ddir, stamp):
+    scene = {"modes": modes, "hub": hub, "beam_gravity": beam_gravity}
     h = hashlib.sha256()
     for p in sorted(ddir.glob("*.py")):
         h.update(p.name.encode())

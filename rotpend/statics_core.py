@@ -402,3 +402,81 @@ def reduced_many(ks, kc, ctx, Q, theta, RES):
     """`reduced` at many q (rows of Q), warm-starting the constraint solve."""
     for k in range(Q.shape[0]):
         reduced(ks, kc, ctx, Q[k], theta, RES[k])
+
+
+@njit(float64(KernelType, KernelType, A1, int64, float64), cache=True)
+def q1_range(ks, kc, ctx, n, wmax):
+    """|q_1| where the single-mode shape q = (q_1, 0, ..) reaches the tip slope
+    w(eta_A) = wmax (bisection on q_1)."""
+    q = np.zeros(n)
+    res = np.empty(R_DV + 2 * n + n * n)
+    lo, hi = 0.0, 0.5
+    for _ in range(60):
+        q[0] = hi
+        reduced(ks, kc, ctx, q, 0.0, res)
+        if res[R_WA] >= wmax:
+            break
+        lo, hi = hi, 2.0 * hi
+    for _ in range(20):  # a range, not a result: 1e-6 relative is plenty
+        mid = 0.5 * (lo + hi)
+        q[0] = mid
+        reduced(ks, kc, ctx, q, 0.0, res)
+        if res[R_WA] >= wmax:
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
+@njit(cache=True)
+def _half_branch(ks, kc, ctx, grid, Q, TH, RES, ok):
+    n = Q.shape[1]
+    q = np.zeros(n)
+    th = 0.0
+    for k in range(grid.shape[0]):
+        q[0] = grid[k]
+        t = branch_point(ks, kc, ctx, q, th, RES[k], 40)
+        if np.isfinite(t):
+            th = t
+            ok[k] = 1.0
+        else:
+            ok[k] = 0.0
+        TH[k] = t
+        for i in range(n):
+            Q[k, i] = q[i]
+
+
+@njit(int64(KernelType, KernelType, A1, int64, int64, float64, int64, A2), cache=True)
+def find_folds(ks, kc, ctx, n, npts, qmax, sides, FOLDS):
+    """Folds of the branch on q_1 in [-qmax, qmax] (npts points per side, denser near 0,
+    followed outwards from q_1 = 0), refined with `fold_on_branch`. sides: 0 both,
+    -1 or +1 one half of the branch only. FOLDS rows: [theta, eta_A, zeta_A, q_1..q_n].
+    Returns the number found."""
+    nres = R_DV + 2 * n + n * n
+    count = 0
+    res = np.empty(nres)
+    for side in (-1.0, 1.0):
+        if sides != 0 and side != sides:
+            continue
+        grid = np.empty(npts)
+        for k in range(npts):
+            u = k / (npts - 1.0)
+            grid[k] = side * qmax * np.sinh(3.0 * u) / np.sinh(3.0)
+        Q = np.empty((npts, n))
+        TH = np.empty(npts)
+        RES = np.empty((npts, nres))
+        ok = np.empty(npts)
+        _half_branch(ks, kc, ctx, grid, Q, TH, RES, ok)
+        for k in range(npts - 1):
+            if ok[k] > 0 and ok[k + 1] > 0 and RES[k, R_DET] * RES[k + 1, R_DET] < 0:
+                if count >= FOLDS.shape[0]:
+                    return count
+                q = Q[k].copy()
+                th = fold_on_branch(ks, kc, ctx, Q[k, 0], Q[k + 1, 0], q, TH[k], res)
+                FOLDS[count, 0] = th
+                FOLDS[count, 1] = res[R_EA]
+                FOLDS[count, 2] = res[R_ZA]
+                for i in range(n):
+                    FOLDS[count, 3 + i] = q[i]
+                count += 1
+    return count
