@@ -8,6 +8,7 @@ S-curve) on top of the Numba cores. Dynamics methods live in
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -15,10 +16,19 @@ import numpy as np
 from . import statics_core as sc
 from .core import make_ctx
 from .modes import BASES, basis_parameters
-from .params import Params, check_real
+from .params import ModelAssumptionWarning, Params, check_real
 from .scenes import load_scene
 
-__all__ = ["Model", "Equilibrium", "SCurve", "Fold"]
+__all__ = ["Model", "Equilibrium", "SCurve", "Fold", "ELASTICA_FOLD_BACK_RATIO", "AccuracyWarning"]
+
+# At theta = 0 the exact elastica's tip tangent reaches 90 deg when
+# L sqrt(P/EI) = K(m = 1/2), i.e. P / P_cr = (2 K(1/2) / pi)^2 = 1.39320...
+ELASTICA_FOLD_BACK_RATIO = (2 * 1.8540746773013719 / math.pi) ** 2
+MIN_RELIABLE_NODES = 4
+
+
+class AccuracyWarning(UserWarning):
+    """A discretisation too coarse to trust (too few quadrature nodes)."""
 
 
 @dataclass(frozen=True)
@@ -137,6 +147,19 @@ class Model:
         self._nres = sc.res_size(self.modes)
         self._ctx = self._make_ctx(len(self._static.OUTPUTS["statics"]), self.modes + 1)
         self._qmax = None
+        if self.nodes < MIN_RELIABLE_NODES:
+            warnings.warn(
+                f"nodes = {self.nodes}: with fewer than {MIN_RELIABLE_NODES} Gauss-Legendre nodes "
+                "the integrals over the beam are not resolved and the equilibria can be "
+                "qualitatively wrong (missing or spurious); use nodes >= 8 "
+                "(see docs/accuracy-speed.md)", AccuracyWarning, stacklevel=2)
+        if params.load_ratio > ELASTICA_FOLD_BACK_RATIO and not self.beam_gravity:
+            warnings.warn(
+                f"M / M_cr = {params.load_ratio:.4g} > {ELASTICA_FOLD_BACK_RATIO:.4f}: the exact "
+                "elastica's tip tangent passes 90 deg from the radial direction (the beam "
+                "folds back), which the eta-parametrised model cannot represent; its "
+                "equilibria there are not physical. Compare with rotpend.elastica.",
+                ModelAssumptionWarning, stacklevel=2)
 
     # ------------------------------------------------------------------ plumbing
     def _par(self, theta=0.0):
@@ -209,9 +232,13 @@ class Model:
         return self._qmax
 
     def _grid(self, qm, npts):
-        """q_1 grid on [-qm, qm], denser near 0 (where the branch turns fastest)."""
+        """q_1 grid on [-qm, qm], denser near 0 (where the branch turns fastest), with
+        extra points at qm * 10^-k (k = 2..9) so that the equilibria of loads barely
+        above critical (amplitudes ~ sqrt(M/M_cr - 1)) are resolved."""
         u = np.linspace(-1.0, 1.0, npts)
-        return qm * np.sinh(3.0 * u) / math.sinh(3.0)
+        g = qm * np.sinh(3.0 * u) / math.sinh(3.0)
+        tiny = qm * 10.0 ** -np.arange(2.0, 10.0)
+        return np.unique(np.r_[g, tiny, -tiny, 0.0])
 
     # ------------------------------------------------------------------ statics API
     def potential(self, q, theta):
@@ -297,6 +324,7 @@ class Model:
         theta = self._theta(theta)
         qm = self._q1_range()
         grid = self._grid(qm, npts)
+        npts = len(grid)
         Q, g, dg, ok = self._scan(grid, theta)
 
         guess = [Q[0]]
@@ -320,27 +348,32 @@ class Model:
                 roots.append(a)
             if g[k] * g[k + 1] < 0:
                 brackets.append((a, b))
-            elif dg[k] * dg[k + 1] < 0 and g[k] * g[k + 1] > 0:
-                # an extremum of g inside: find it, look for a root pair
+            elif dg[k] * dg[k + 1] < 0:
+                # an extremum of g inside: find it, look for a root pair (both ends on
+                # the same side of zero, or one end exactly at a root)
                 e = brentq(dgfun, a, b, xtol=1e-15, rtol=8.9e-16, maxiter=200)
                 ge = gfun(e)
-                if ge == 0.0 or ge * g[k] < 0:
-                    if abs(ge) <= 1e-14 * self._energy_scale():
-                        roots.append(e)
-                    else:
-                        brackets += [(a, e), (e, b)]
+                ref = g[k + 1] if g[k] == 0.0 else g[k]
+                if ge == 0.0 or ge * ref < 0:
+                    if g[k] != 0.0:
+                        brackets.append((a, e))
+                    brackets.append((e, b))
+                elif abs(ge) <= 3e-13 * self._energy_scale():
+                    # a double root to working precision (theta at a fold)
+                    roots.append(e)
         if g[-1] == 0.0:
             roots.append(grid[-1])
         for a, b in brackets:
-            guess[0] = Q[np.searchsorted(grid, a)]
+            guess[0] = Q[min(np.searchsorted(grid, a), len(grid) - 1)]
             roots.append((brentq(gfun, a, b, xtol=1e-15, rtol=8.9e-16, maxiter=200), guess[0]))
         eqs = []
         res = np.empty(self._nres)
-        for r, gs in [(r, Q[np.searchsorted(grid, r) - 1]) if np.isscalar(r) else r for r in roots]:
+        for r, gs in [(r, Q[max(np.searchsorted(grid, r) - 1, 0)]) if np.isscalar(r) else r
+                      for r in roots]:
             Qr = self._scan(np.array([r]), theta, gs)[0][0].copy()
             sc.newton_eq(self._ks, self._kc, self._ctx, Qr, theta, res, 50)
             eq = self._make_eq(Qr, theta)
-            if not any(np.allclose(eq.q, e.q, atol=1e-9, rtol=0) for e in eqs):
+            if not any(np.allclose(eq.q, e.q, atol=1e-12, rtol=1e-9) for e in eqs):
                 eqs.append(eq)
         eqs.sort(key=lambda e: e.zeta_A)
         return eqs
