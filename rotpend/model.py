@@ -481,10 +481,19 @@ class Model:
         ratios = np.atleast_1d(np.asarray(ratios, dtype=float))
         out = np.empty(ratios.shape)
         Mcr = self.params.M_cr
-        for i, r in enumerate(ratios):
+        for r in ratios.flat:
             check_real("ratios", r, low=1.0, low_open=True)
-            m = self.with_params(self.params.replace(M=r * Mcr))
-            out[i] = m.critical_angle(method=method)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", ModelAssumptionWarning)
+            for i, r in enumerate(ratios.flat):
+                m = self.with_params(self.params.replace(M=r * Mcr))
+                out.flat[i] = m.critical_angle(method=method)
+        if np.max(ratios) > ELASTICA_FOLD_BACK_RATIO:
+            warnings.warn(
+                f"load ratios above {ELASTICA_FOLD_BACK_RATIO:.4f}: there the exact elastica "
+                "folds back past 90 deg, which this model cannot represent"
+                + ("; above 9 the one-mode model is outside its assumptions" if np.max(ratios) > 9 else ""),
+                ModelAssumptionWarning, stacklevel=2)
         return out
 
     def shape(self, eq, theta=None, npts=201, frame="global"):
