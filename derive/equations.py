@@ -35,6 +35,9 @@ def coordinates(S: Symbols, scene: Scene):
     return x, xd
 
 
+JACOBIAN_MAX_MODES = 2
+
+
 def velocity_monomials(xd):
     """The monomials xd_j xd_k, j <= k, in a fixed order (pairs of indices)."""
     m = len(xd)
@@ -110,6 +113,30 @@ def derive(scene: Scene) -> dict:
         kernels["torque"] = ([(f"D[{it},{j}]", D[it][j]) for j in range(m)]
                              + [(f"h[{it}]", h[it]), (f"G[{it}]", G[it])])
     kernels["energy"] = [("T", T), ("U", U)]
+
+    # Partial derivatives an implicit integrator needs (Newton on the stage equations):
+    # with f = -h - G the generalised forces, the right-hand side of the index-1 system
+    # [D, -A; A^T, 0][x_dd; lambda] = [f + B tau - R xd; -Adot_xd] has the Jacobian
+    # d/dz = KKT^-1 (d rhs/dz - dKKT/dz [x_dd; lambda]), assembled at run time from:
+    # df/dx, df/dxd, dD/dx (tensor), dA/dx = H_F, d(Adot_xd)/dx, d(Adot_xd)/dxd.
+    # Only up to two modes: beyond, SymPy needs minutes and the kernel grows past 100 kB
+    # (an implicit method with more modes falls back to finite differences at run time).
+    fvec = [-(h[i] + G[i]) for i in rows] if scene.modes <= JACOBIAN_MAX_MODES else []
+    jac = []
+    for a, fi in zip(rows, fvec):
+        jac += [(f"df_dx[{a},{k}]", sp.diff(fi, x[k])) for k in range(m)]
+    for a, fi in zip(rows, fvec):
+        jac += [(f"df_dxd[{a},{k}]", sp.diff(fi, xd[k])) for k in range(m)]
+    for a in rows:
+        for j in range(m):
+            jac += [(f"dD_dx[{a},{j},{k}]", dD[a][j][k]) for k in range(m)]
+    if fvec:
+        for i in range(mc):
+            jac += [(f"dA_dx[{i},{k}]", H_F[i][k]) for k in range(mc)]
+        jac += [(f"dAdot_dx[{k}]", sp.diff(Adot_xd, x[k])) for k in range(mc)]
+        jac += [(f"dAdot_dxd[{k}]", sp.diff(Adot_xd, xd[k])) for k in range(mc)]
+    if jac:
+        kernels["jacobian"] = jac
 
     if scene.hub != "driven":
         return {"symbols": S, "x": x, "xd": xd, "kernels": kernels}

@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=1, hub='driven', beam_gravity=True)
 # SymPy 1.14.0
-# SOURCE_HASH 368ba25857531951276862f135235b6758535b1c8c3224748fe129cac8c58dda
+# SOURCE_HASH dd7cb0b84b39746af667cb51f5994be9c6d6726ecfbeec78d8be8ee7c7c905a5
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '368ba25857531951276862f135235b6758535b1c8c3224748fe129cac8c58dda'
+SOURCE_HASH = 'dd7cb0b84b39746af667cb51f5994be9c6d6726ecfbeec78d8be8ee7c7c905a5'
 SCENE = {'name': 'driven_n1_bg', 'modes': 1, 'hub': 'driven', 'beam_gravity': True}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'eA', 'theta')
@@ -16,6 +16,7 @@ OUTPUTS = {
     'constraint': ('F', 'A[0]', 'A[1]'),
     'dynamics': ('D[0,0]', 'D[0,1]', 'D[0,2]', 'D[1,0]', 'D[1,1]', 'D[1,2]', 'D[2,0]', 'D[2,1]', 'D[2,2]', 'h[0]', 'h[1]', 'h[2]', 'G[0]', 'G[1]', 'G[2]', 'F', 'A[0]', 'A[1]', 'Adot_xd'),
     'energy': ('T', 'U'),
+    'jacobian': ('df_dx[0,0]', 'df_dx[0,1]', 'df_dx[0,2]', 'df_dx[1,0]', 'df_dx[1,1]', 'df_dx[1,2]', 'df_dx[2,0]', 'df_dx[2,1]', 'df_dx[2,2]', 'df_dxd[0,0]', 'df_dxd[0,1]', 'df_dxd[0,2]', 'df_dxd[1,0]', 'df_dxd[1,1]', 'df_dxd[1,2]', 'df_dxd[2,0]', 'df_dxd[2,1]', 'df_dxd[2,2]', 'dD_dx[0,0,0]', 'dD_dx[0,0,1]', 'dD_dx[0,0,2]', 'dD_dx[0,1,0]', 'dD_dx[0,1,1]', 'dD_dx[0,1,2]', 'dD_dx[0,2,0]', 'dD_dx[0,2,1]', 'dD_dx[0,2,2]', 'dD_dx[1,0,0]', 'dD_dx[1,0,1]', 'dD_dx[1,0,2]', 'dD_dx[1,1,0]', 'dD_dx[1,1,1]', 'dD_dx[1,1,2]', 'dD_dx[1,2,0]', 'dD_dx[1,2,1]', 'dD_dx[1,2,2]', 'dD_dx[2,0,0]', 'dD_dx[2,0,1]', 'dD_dx[2,0,2]', 'dD_dx[2,1,0]', 'dD_dx[2,1,1]', 'dD_dx[2,1,2]', 'dD_dx[2,2,0]', 'dD_dx[2,2,1]', 'dD_dx[2,2,2]', 'dA_dx[0,0]', 'dA_dx[0,1]', 'dA_dx[1,0]', 'dA_dx[1,1]', 'dAdot_dx[0]', 'dAdot_dx[1]', 'dAdot_dxd[0]', 'dAdot_dxd[1]'),
     'coriolis': ('Cm[0,00]', 'Cm[0,01]', 'Cm[0,02]', 'Cm[0,11]', 'Cm[0,12]', 'Cm[0,22]', 'Cm[1,00]', 'Cm[1,01]', 'Cm[1,02]', 'Cm[1,11]', 'Cm[1,12]', 'Cm[1,22]', 'Cm[2,00]', 'Cm[2,01]', 'Cm[2,02]', 'Cm[2,11]', 'Cm[2,12]', 'Cm[2,22]'),
 }
 
@@ -211,6 +212,258 @@ def energy(x, xd, par, eta, wts, B, tip, out):
 
 
 @njit(cache=True)
+def jacobian(x, xd, par, eta, wts, B, tip, out):
+    """Kernel 'jacobian' of scene driven_n1_bg: out[0:53] = df_dx[0,0], df_dx[0,1], df_dx[0,2], df_dx[1,0], df_dx[1,1], df_dx[1,2], ...."""
+    q0 = x[0]
+    eA = x[1]
+    theta = x[2]
+    qd0 = xd[0]
+    eAd = xd[1]
+    thd = xd[2]
+    M = par[0]
+    EI = par[1]
+    rho = par[2]
+    g = par[3]
+    R = par[4]
+    tip0_0 = tip[0, 0]
+    tip1_0 = tip[1, 0]
+    tip2_0 = tip[2, 0]
+    tip3_0 = tip[3, 0]
+    I0 = 0.0
+    I1 = 0.0
+    I2 = 0.0
+    I3 = 0.0
+    I4 = 0.0
+    I5 = 0.0
+    I6 = 0.0
+    I7 = 0.0
+    I8 = 0.0
+    I9 = 0.0
+    I10 = 0.0
+    I11 = 0.0
+    for k in range(eta.shape[0]):
+        eta_k = eta[k]
+        b0_0 = B[0, k, 0]
+        b1_0 = B[1, k, 0]
+        b2_0 = B[2, k, 0]
+        w_k = wts[k]
+        n0 = b0_0**2
+        n1 = b1_0**2
+        n2 = q0**2
+        n3 = n1*n2
+        n4 = n3 + 1
+        n5 = sqrt(n4)
+        n6 = (1.0/n5)
+        n7 = n1*n6
+        n8 = b0_0*q0
+        n9 = R + eta_k
+        n10 = sin(theta)
+        n11 = n10*n8
+        n12 = cos(theta)
+        n13 = n11 - n12*n9
+        n14 = g*rho
+        n15 = n14*n5
+        n16 = b1_0**4
+        n17 = n16/sqrt(n4)**3
+        n18 = n17*n2
+        n19 = (1.0/sqrt(n4)**5)
+        n20 = n0*n2
+        n21 = 2*n0*n5
+        n22 = n20 + n9**2
+        n23 = n22*n7
+        n24 = EI*b2_0**2
+        n25 = -n13
+        I0 += w_k*(n0*n7*q0)
+        I1 += w_k*(n7*n8*n9)
+        I2 += w_k*(n13*n15)
+        I3 += w_k*(n1*n6 - n18)
+        I4 += w_k*(3*b1_0**6*n19*q0**3 - 3*n17*q0)
+        I5 += w_k*(n0*n1*n6 - n17*n20)
+        I6 += w_k*(n21*q0 + n23*q0)
+        I7 += w_k*(b0_0*n1*n6*n9 - b0_0*n18*n9)
+        I8 += w_k*(-b0_0*n12*n15 + g*n1*n6*q0*rho*(-n10*n9 - n12*n8))
+        I9 += w_k*((17.5)*n16*n24*q0**4/sqrt(n4)**9 + n19*n24 - 12.5*n24*n3/sqrt(n4)**7)
+        I10 += w_k*(g*n1*n25*n6*rho - 2*n11*n14*n7 - n14*n18*n25)
+        I11 += w_k*(4*n0*n3*n6 - n18*n22 + n21 + n23)
+    c0 = qd0**2
+    c1 = c0*rho
+    c2 = (0.5)*c1
+    c3 = eAd**2
+    c4 = M*tip0_0
+    c5 = c4*tip2_0
+    c6 = thd**2
+    c7 = I11*rho
+    c8 = tip0_0**2
+    c9 = M*c8
+    c10 = eAd*qd0
+    c11 = tip1_0**2
+    c12 = q0**2
+    c13 = c11*c12
+    c14 = c13 + 1
+    c15 = sqrt(c14)
+    c16 = (1.0/c15)
+    c17 = c11*c16
+    c18 = c17*q0
+    c19 = c18*rho
+    c20 = c10*c19
+    c21 = eAd*thd
+    c22 = R + eA
+    c23 = c22*tip0_0
+    c24 = q0*tip3_0
+    c25 = M*tip1_0
+    c26 = q0*tip2_0
+    c27 = c25*c26
+    c28 = 2*c25
+    c29 = c28*tip0_0
+    c30 = c29*q0
+    c31 = 2*q0
+    c32 = c12*c8
+    c33 = c22**2 + c32
+    c34 = c18*c33
+    c35 = rho*(c15*c31*c8 + c34)
+    c36 = M*c11
+    c37 = c15*rho
+    c38 = c37*tip0_0
+    c39 = c38*tip1_0
+    c40 = c16*tip1_0
+    c41 = c32*c40*rho*tip2_0
+    c42 = M*c22*tip2_0
+    c43 = (0.5)*c42
+    c44 = c22*tip1_0
+    c45 = c37*c44
+    c46 = c12*tip2_0
+    c47 = c16*c44*c46*rho*tip0_0
+    c48 = c28 + c38 + c45 + c47
+    c49 = (0.5)*c36
+    c50 = (0.5)*c4
+    c51 = c50*tip2_0
+    c52 = c18*c2*c8
+    c53 = tip2_0**2
+    c54 = EI/sqrt(c14)**5
+    c55 = sin(theta)
+    c56 = q0**3
+    c57 = (1.0/sqrt(c14)**7)
+    c58 = c55*q0
+    c59 = cos(theta)
+    c60 = -c22*c59 + c58*tip0_0
+    c61 = -c60*g
+    c62 = -2.5*EI*c11*c53*c56*c57 - M*c55*g*tip1_0 - c15*c55*g*rho*tip0_0 + c19*c61 + c53*c54*q0
+    c63 = I8 - M*c59*g*tip0_0
+    c64 = c37*c8
+    c65 = c34*rho
+    c66 = c26*c3
+    c67 = M*c3
+    c68 = c12*c53
+    c69 = c24*c50
+    c70 = q0**4
+    c71 = c37*g
+    c72 = c40*c46
+    c73 = c72*rho
+    c74 = (0.5)*c38
+    c75 = c25 + (0.5)*c45 + (0.5)*c47 + c74
+    c76 = qd0*thd
+    c77 = 2*tip0_0
+    c78 = M*(2*c13 + c46*c77 + 2)
+    c79 = c12*tip1_0
+    c80 = 2*R + c77*c79 + 2*eA
+    c81 = c37*c80
+    c82 = c33*c73
+    c83 = c59*q0
+    c84 = M*g
+    c85 = c71*(-c22*c55 - c83*tip0_0) + c84*(-c55 - c83*tip1_0)
+    c86 = c25*tip0_0
+    c87 = 4*c86*q0
+    c88 = 2*c9
+    c89 = I0*rho
+    c90 = (0.5)*c86
+    c91 = c64 + (1.5)*c86
+    c92 = c31*eAd
+    c93 = c22*tip1_0 - tip0_0
+    c94 = M*c93
+    c95 = c22*c25
+    c96 = c22*c38 + c4 + c95
+    c97 = -0.5*c94 + c96
+    c98 = I6*rho
+    c99 = 2*thd
+    c100 = c26*c50
+    c101 = (1.5)*M*c11*q0 - c100
+    c102 = c100 + c49*q0
+    c103 = c22*c74 + c50 + (0.5)*c95
+    c104 = -c103
+    c105 = M*c93 - c103
+    c106 = c28*c46
+    c107 = M*c80
+    c108 = c33*c37
+    c109 = I1*rho
+    c110 = 2*qd0
+    c111 = c88*q0 + c98
+    c112 = c107 + c108
+    c113 = c36*q0
+    c114 = c113 + c5*q0
+    c115 = c42*q0
+    c116 = 2*c10
+    c117 = (1.0/sqrt(c14)**3)
+    c118 = c117*c12*tip1_0**4
+    c119 = c117*c3
+    c120 = c56*tip1_0**3*tip2_0
+    c121 = c16*c3
+    c122 = 2*eAd
+    out[0] = -I10 - I5*c2 - I9 - c19*c21*c23 - c20*c8 - c3*c5 - c6*(-0.5*c7 - c9)  # df_dx[0,0]
+    out[1] = (0.5)*M*c22*eAd*thd*tip2_0 - c10*c49 - c10*c51 - c10*((1.5)*c36 + 2*c39 + c41 + (1.5)*c5) - c21*(c43 + c48) - c3*(c24*c4 + c27) - c52 - c6*(-c30 - 0.5*c35) - c62  # df_dx[0,1]
+    out[2] = -c63  # df_dx[0,2]
+    out[3] = -c10*(c49 + c51) - c10*((1.5)*M*c11 - c51) + c11*c16*c22*q0*qd0*rho*thd*tip0_0 - c28*c66 + c52 - c6*(-c30 - c64*q0 - 0.5*c65) - c62  # df_dx[1,0]
+    out[4] = (2.5)*EI*c57*c70*tip1_0*tip2_0**3 + M*c55*g*q0*tip2_0 - c0*(-c39 - 0.5*c41) - c10*((1.5)*c27 + c69) - c10*((2.5)*M*q0*tip1_0*tip2_0 - c69) - c12*c25*c3*tip3_0 - c46*c54*tip3_0 - c6*(-0.5*c78 - 0.5*c81 - 0.5*c82) - c61*c73 - c67*c68 - c71*(-c58*tip1_0 + c59) - c76*(-c43 - c75) - c76*(c43 - c75)  # df_dx[1,1]
+    out[5] = -c85  # df_dx[1,2]
+    out[6] = -I7*c1 - c20*c23 - c21*(c31*c64 + c65 + c87) - c3*c42 - c63 - c76*(c7 + c88)  # df_dx[2,0]
+    out[7] = -c1*c18*c23 - c10*c42 - c10*(c42 + c48) - c21*(c78 + c81 + c82) - c67*q0*(c22*tip3_0 + tip2_0) - c76*(c35 + c87) - c85  # df_dx[2,1]
+    out[8] = -I2 - c60*c84  # df_dx[2,2]
+    out[9] = -c89*qd0 - c90*eAd - c91*eAd  # df_dxd[0,0]
+    out[10] = (0.5)*M*c93*thd - c5*c92 - c90*qd0 - c91*qd0 - c97*thd  # df_dxd[0,1]
+    out[11] = (0.5)*M*c93*eAd - c97*eAd - c99*(-c9*q0 - 0.5*c98)  # df_dxd[0,2]
+    out[12] = -c101*eAd - c102*eAd - c104*thd - c105*thd + c15*c8*qd0*rho  # df_dxd[1,0]
+    out[13] = -c101*qd0 - c102*qd0 - c106*eAd  # df_dxd[1,1]
+    out[14] = -c104*qd0 - c105*qd0 - c99*(-0.5*c107 - 0.5*c108)  # df_dxd[1,2]
+    out[15] = -c109*c110 - c111*thd - c94*eAd - c96*eAd  # df_dxd[2,0]
+    out[16] = -c112*thd - c42*c92 - c94*qd0 - c96*qd0  # df_dxd[2,1]
+    out[17] = -c111*qd0 - c112*eAd  # df_dxd[2,2]
+    out[18] = c89  # dD_dx[0,0,0]
+    out[19] = c29 + c64  # dD_dx[0,0,1]
+    out[20] = 0  # dD_dx[0,0,2]
+    out[21] = c86  # dD_dx[0,1,0]
+    out[22] = c114  # dD_dx[0,1,1]
+    out[23] = 0  # dD_dx[0,1,2]
+    out[24] = c109  # dD_dx[0,2,0]
+    out[25] = c96  # dD_dx[0,2,1]
+    out[26] = 0  # dD_dx[0,2,2]
+    out[27] = c86  # dD_dx[1,0,0]
+    out[28] = c114  # dD_dx[1,0,1]
+    out[29] = 0  # dD_dx[1,0,2]
+    out[30] = 2*c113  # dD_dx[1,1,0]
+    out[31] = c106  # dD_dx[1,1,1]
+    out[32] = 0  # dD_dx[1,1,2]
+    out[33] = c94  # dD_dx[1,2,0]
+    out[34] = c115  # dD_dx[1,2,1]
+    out[35] = 0  # dD_dx[1,2,2]
+    out[36] = c109  # dD_dx[2,0,0]
+    out[37] = c96  # dD_dx[2,0,1]
+    out[38] = 0  # dD_dx[2,0,2]
+    out[39] = c94  # dD_dx[2,1,0]
+    out[40] = c115  # dD_dx[2,1,1]
+    out[41] = 0  # dD_dx[2,1,2]
+    out[42] = c111  # dD_dx[2,2,0]
+    out[43] = c112  # dD_dx[2,2,1]
+    out[44] = 0  # dD_dx[2,2,2]
+    out[45] = I3  # dA_dx[0,0]
+    out[46] = c18  # dA_dx[0,1]
+    out[47] = c18  # dA_dx[1,0]
+    out[48] = c72  # dA_dx[1,1]
+    out[49] = I4*c0 - c116*c118 + c116*c17 - c119*c120 + 2*c40*c66  # dAdot_dx[0]
+    out[50] = c0*(c11*c16 - c118) + 4*c10*c26*c40 - c11*c119*c53*c70 - c116*c117*c120 + c121*c68 + c121*c79*tip3_0  # dAdot_dx[1]
+    out[51] = I3*c110 + c122*c18  # dAdot_dxd[0]
+    out[52] = c110*c18 + c122*c72  # dAdot_dxd[1]
+
+
+@njit(cache=True)
 def coriolis(x, xd, par, eta, wts, B, tip, out):
     """Kernel 'coriolis' of scene driven_n1_bg: out[0:18] = Cm[0,00], Cm[0,01], Cm[0,02], Cm[0,11], Cm[0,12], Cm[0,22], ...."""
     q0 = x[0]
@@ -278,4 +531,4 @@ def coriolis(x, xd, par, eta, wts, B, tip, out):
     out[17] = 0  # Cm[2,22]
 
 
-KERNELS = {'constraint': constraint, 'dynamics': dynamics, 'energy': energy, 'coriolis': coriolis}
+KERNELS = {'constraint': constraint, 'dynamics': dynamics, 'energy': energy, 'jacobian': jacobian, 'coriolis': coriolis}

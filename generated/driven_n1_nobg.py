@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=1, hub='driven', beam_gravity=False)
 # SymPy 1.14.0
-# SOURCE_HASH 6529e008faaf06b758cf5ba34ace3216b6dbe61c5543f8bff252c1c8cc1e891c
+# SOURCE_HASH f74dedf35b85f1f443072e71c017da17f0f7555bb0c19244a42d819af2c11f97
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '6529e008faaf06b758cf5ba34ace3216b6dbe61c5543f8bff252c1c8cc1e891c'
+SOURCE_HASH = 'f74dedf35b85f1f443072e71c017da17f0f7555bb0c19244a42d819af2c11f97'
 SCENE = {'name': 'driven_n1_nobg', 'modes': 1, 'hub': 'driven', 'beam_gravity': False}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'eA', 'theta')
@@ -16,6 +16,7 @@ OUTPUTS = {
     'constraint': ('F', 'A[0]', 'A[1]'),
     'dynamics': ('D[0,0]', 'D[0,1]', 'D[0,2]', 'D[1,0]', 'D[1,1]', 'D[1,2]', 'D[2,0]', 'D[2,1]', 'D[2,2]', 'h[0]', 'h[1]', 'h[2]', 'G[0]', 'G[1]', 'G[2]', 'F', 'A[0]', 'A[1]', 'Adot_xd'),
     'energy': ('T', 'U'),
+    'jacobian': ('df_dx[0,0]', 'df_dx[0,1]', 'df_dx[0,2]', 'df_dx[1,0]', 'df_dx[1,1]', 'df_dx[1,2]', 'df_dx[2,0]', 'df_dx[2,1]', 'df_dx[2,2]', 'df_dxd[0,0]', 'df_dxd[0,1]', 'df_dxd[0,2]', 'df_dxd[1,0]', 'df_dxd[1,1]', 'df_dxd[1,2]', 'df_dxd[2,0]', 'df_dxd[2,1]', 'df_dxd[2,2]', 'dD_dx[0,0,0]', 'dD_dx[0,0,1]', 'dD_dx[0,0,2]', 'dD_dx[0,1,0]', 'dD_dx[0,1,1]', 'dD_dx[0,1,2]', 'dD_dx[0,2,0]', 'dD_dx[0,2,1]', 'dD_dx[0,2,2]', 'dD_dx[1,0,0]', 'dD_dx[1,0,1]', 'dD_dx[1,0,2]', 'dD_dx[1,1,0]', 'dD_dx[1,1,1]', 'dD_dx[1,1,2]', 'dD_dx[1,2,0]', 'dD_dx[1,2,1]', 'dD_dx[1,2,2]', 'dD_dx[2,0,0]', 'dD_dx[2,0,1]', 'dD_dx[2,0,2]', 'dD_dx[2,1,0]', 'dD_dx[2,1,1]', 'dD_dx[2,1,2]', 'dD_dx[2,2,0]', 'dD_dx[2,2,1]', 'dD_dx[2,2,2]', 'dA_dx[0,0]', 'dA_dx[0,1]', 'dA_dx[1,0]', 'dA_dx[1,1]', 'dAdot_dx[0]', 'dAdot_dx[1]', 'dAdot_dxd[0]', 'dAdot_dxd[1]'),
     'coriolis': ('Cm[0,00]', 'Cm[0,01]', 'Cm[0,02]', 'Cm[0,11]', 'Cm[0,12]', 'Cm[0,22]', 'Cm[1,00]', 'Cm[1,01]', 'Cm[1,02]', 'Cm[1,11]', 'Cm[1,12]', 'Cm[1,22]', 'Cm[2,00]', 'Cm[2,01]', 'Cm[2,02]', 'Cm[2,11]', 'Cm[2,12]', 'Cm[2,22]'),
 }
 
@@ -198,6 +199,239 @@ def energy(x, xd, par, eta, wts, B, tip, out):
 
 
 @njit(cache=True)
+def jacobian(x, xd, par, eta, wts, B, tip, out):
+    """Kernel 'jacobian' of scene driven_n1_nobg: out[0:53] = df_dx[0,0], df_dx[0,1], df_dx[0,2], df_dx[1,0], df_dx[1,1], df_dx[1,2], ...."""
+    q0 = x[0]
+    eA = x[1]
+    theta = x[2]
+    qd0 = xd[0]
+    eAd = xd[1]
+    thd = xd[2]
+    M = par[0]
+    EI = par[1]
+    rho = par[2]
+    g = par[3]
+    R = par[4]
+    tip0_0 = tip[0, 0]
+    tip1_0 = tip[1, 0]
+    tip2_0 = tip[2, 0]
+    tip3_0 = tip[3, 0]
+    I0 = 0.0
+    I1 = 0.0
+    I2 = 0.0
+    I3 = 0.0
+    I4 = 0.0
+    I5 = 0.0
+    I6 = 0.0
+    I7 = 0.0
+    I8 = 0.0
+    for k in range(eta.shape[0]):
+        eta_k = eta[k]
+        b0_0 = B[0, k, 0]
+        b1_0 = B[1, k, 0]
+        b2_0 = B[2, k, 0]
+        w_k = wts[k]
+        n0 = b0_0**2
+        n1 = b1_0**2
+        n2 = q0**2
+        n3 = n1*n2
+        n4 = n3 + 1
+        n5 = sqrt(n4)
+        n6 = (1.0/n5)
+        n7 = n1*n6
+        n8 = R + eta_k
+        n9 = b0_0*n8
+        n10 = b1_0**4
+        n11 = n10/sqrt(n4)**3
+        n12 = n11*n2
+        n13 = (1.0/sqrt(n4)**5)
+        n14 = n0*n2
+        n15 = 2*n0*n5
+        n16 = n14 + n8**2
+        n17 = n16*n7
+        n18 = EI*b2_0**2
+        I0 += w_k*(n0*n7*q0)
+        I1 += w_k*(n7*n9*q0)
+        I2 += w_k*(n1*n6 - n12)
+        I3 += w_k*(3*b1_0**6*n13*q0**3 - 3*n11*q0)
+        I4 += w_k*(n0*n1*n6 - n11*n14)
+        I5 += w_k*(n15*q0 + n17*q0)
+        I6 += w_k*(b0_0*n1*n6*n8 - n12*n9)
+        I7 += w_k*((17.5)*n10*n18*q0**4/sqrt(n4)**9 + n13*n18 - 12.5*n18*n3/sqrt(n4)**7)
+        I8 += w_k*(4*n0*n3*n6 - n12*n16 + n15 + n17)
+    c0 = qd0**2
+    c1 = c0*rho
+    c2 = (0.5)*c1
+    c3 = eAd**2
+    c4 = M*tip0_0
+    c5 = c4*tip2_0
+    c6 = thd**2
+    c7 = I8*rho
+    c8 = tip0_0**2
+    c9 = M*c8
+    c10 = tip1_0**2
+    c11 = q0**2
+    c12 = c10*c11
+    c13 = c12 + 1
+    c14 = sqrt(c13)
+    c15 = (1.0/c14)
+    c16 = c10*c15
+    c17 = c16*q0
+    c18 = c17*c8
+    c19 = eAd*qd0
+    c20 = c19*rho
+    c21 = eAd*thd
+    c22 = R + eA
+    c23 = q0*tip0_0
+    c24 = c16*c22*c23
+    c25 = q0*tip3_0
+    c26 = M*tip1_0
+    c27 = q0*tip2_0
+    c28 = c26*c27
+    c29 = 2*c26
+    c30 = c23*c29
+    c31 = 2*q0
+    c32 = c11*c8
+    c33 = c22**2 + c32
+    c34 = c17*c33
+    c35 = rho*(c14*c31*c8 + c34)
+    c36 = M*c10
+    c37 = c14*rho
+    c38 = c37*tip0_0
+    c39 = c38*tip1_0
+    c40 = c15*tip1_0
+    c41 = c32*c40*rho*tip2_0
+    c42 = M*c22*tip2_0
+    c43 = (0.5)*c42
+    c44 = c22*tip1_0
+    c45 = c37*c44
+    c46 = c11*tip2_0
+    c47 = c15*c44*c46*rho*tip0_0
+    c48 = c29 + c38 + c45 + c47
+    c49 = (0.5)*c36
+    c50 = (0.5)*c4
+    c51 = c50*tip2_0
+    c52 = c18*c2
+    c53 = tip2_0**2
+    c54 = EI/sqrt(c13)**5
+    c55 = sin(theta)
+    c56 = q0**3
+    c57 = (1.0/sqrt(c13)**7)
+    c58 = -2.5*EI*c10*c53*c56*c57 - M*c55*g*tip1_0 + c53*c54*q0
+    c59 = cos(theta)
+    c60 = c37*c8
+    c61 = c34*rho
+    c62 = M*c3
+    c63 = c11*c53
+    c64 = c25*c50
+    c65 = q0**4
+    c66 = (0.5)*c38
+    c67 = c26 + (0.5)*c45 + (0.5)*c47 + c66
+    c68 = qd0*thd
+    c69 = 2*tip0_0
+    c70 = M*(2*c12 + c46*c69 + 2)
+    c71 = c11*tip1_0
+    c72 = 2*R + c69*c71 + 2*eA
+    c73 = c37*c72
+    c74 = c40*c46
+    c75 = c33*c74*rho
+    c76 = q0*tip1_0
+    c77 = M*g
+    c78 = c77*(-c55 - c59*c76)
+    c79 = 2*c9
+    c80 = 4*c23*c26
+    c81 = I0*rho
+    c82 = c26*tip0_0
+    c83 = (0.5)*c82
+    c84 = c60 + (1.5)*c82
+    c85 = c31*eAd
+    c86 = c22*tip1_0 - tip0_0
+    c87 = M*c86
+    c88 = c22*c26
+    c89 = c22*c38 + c4 + c88
+    c90 = -0.5*c87 + c89
+    c91 = I5*rho
+    c92 = 2*thd
+    c93 = c27*c50
+    c94 = (1.5)*M*c10*q0 - c93
+    c95 = c49*q0 + c93
+    c96 = c22*c66 + c50 + (0.5)*c88
+    c97 = -c96
+    c98 = M*c86 - c96
+    c99 = c29*c46
+    c100 = M*c72
+    c101 = c33*c37
+    c102 = I1*rho
+    c103 = 2*qd0
+    c104 = c79*q0 + c91
+    c105 = c100 + c101
+    c106 = c36*q0
+    c107 = c106 + c5*q0
+    c108 = c42*q0
+    c109 = 2*c19
+    c110 = c15*c3
+    c111 = c76*tip2_0
+    c112 = (1.0/sqrt(c13)**3)
+    c113 = c11*c112*tip1_0**4
+    c114 = c112*c3
+    c115 = c56*tip1_0**3*tip2_0
+    c116 = 2*eAd
+    out[0] = -I4*c2 - I7 - c18*c20 - c21*c24*rho - c3*c5 - c6*(-0.5*c7 - c9)  # df_dx[0,0]
+    out[1] = (0.5)*M*c22*eAd*thd*tip2_0 - c19*c49 - c19*c51 - c19*((1.5)*c36 + 2*c39 + c41 + (1.5)*c5) - c21*(c43 + c48) - c3*(c25*c4 + c28) - c52 - c58 - c6*(-c30 - 0.5*c35)  # df_dx[0,1]
+    out[2] = c4*c59*g  # df_dx[0,2]
+    out[3] = c10*c15*c22*q0*qd0*rho*thd*tip0_0 - c19*(c49 + c51) - c19*((1.5)*M*c10 - c51) - c27*c29*c3 + c52 - c58 - c6*(-c30 - c60*q0 - 0.5*c61)  # df_dx[1,0]
+    out[4] = (2.5)*EI*c57*c65*tip1_0*tip2_0**3 + M*c55*g*q0*tip2_0 - c0*(-c39 - 0.5*c41) - c11*c26*c3*tip3_0 - c19*((1.5)*c28 + c64) - c19*((2.5)*M*q0*tip1_0*tip2_0 - c64) - c46*c54*tip3_0 - c6*(-0.5*c70 - 0.5*c73 - 0.5*c75) - c62*c63 - c68*(-c43 - c67) - c68*(c43 - c67)  # df_dx[1,1]
+    out[5] = -c78  # df_dx[1,2]
+    out[6] = -I6*c1 + M*c59*g*tip0_0 - c20*c24 - c21*(c31*c60 + c61 + c80) - c3*c42 - c68*(c7 + c79)  # df_dx[2,0]
+    out[7] = -c1*c24 - c19*c42 - c19*(c42 + c48) - c21*(c70 + c73 + c75) - c62*q0*(c22*tip3_0 + tip2_0) - c68*(c35 + c80) - c78  # df_dx[2,1]
+    out[8] = -c77*(-c22*c59 + c23*c55)  # df_dx[2,2]
+    out[9] = -c81*qd0 - c83*eAd - c84*eAd  # df_dxd[0,0]
+    out[10] = (0.5)*M*c86*thd - c5*c85 - c83*qd0 - c84*qd0 - c90*thd  # df_dxd[0,1]
+    out[11] = (0.5)*M*c86*eAd - c90*eAd - c92*(-c9*q0 - 0.5*c91)  # df_dxd[0,2]
+    out[12] = c14*c8*qd0*rho - c94*eAd - c95*eAd - c97*thd - c98*thd  # df_dxd[1,0]
+    out[13] = -c94*qd0 - c95*qd0 - c99*eAd  # df_dxd[1,1]
+    out[14] = -c92*(-0.5*c100 - 0.5*c101) - c97*qd0 - c98*qd0  # df_dxd[1,2]
+    out[15] = -c102*c103 - c104*thd - c87*eAd - c89*eAd  # df_dxd[2,0]
+    out[16] = -c105*thd - c42*c85 - c87*qd0 - c89*qd0  # df_dxd[2,1]
+    out[17] = -c104*qd0 - c105*eAd  # df_dxd[2,2]
+    out[18] = c81  # dD_dx[0,0,0]
+    out[19] = c29*tip0_0 + c60  # dD_dx[0,0,1]
+    out[20] = 0  # dD_dx[0,0,2]
+    out[21] = c82  # dD_dx[0,1,0]
+    out[22] = c107  # dD_dx[0,1,1]
+    out[23] = 0  # dD_dx[0,1,2]
+    out[24] = c102  # dD_dx[0,2,0]
+    out[25] = c89  # dD_dx[0,2,1]
+    out[26] = 0  # dD_dx[0,2,2]
+    out[27] = c82  # dD_dx[1,0,0]
+    out[28] = c107  # dD_dx[1,0,1]
+    out[29] = 0  # dD_dx[1,0,2]
+    out[30] = 2*c106  # dD_dx[1,1,0]
+    out[31] = c99  # dD_dx[1,1,1]
+    out[32] = 0  # dD_dx[1,1,2]
+    out[33] = c87  # dD_dx[1,2,0]
+    out[34] = c108  # dD_dx[1,2,1]
+    out[35] = 0  # dD_dx[1,2,2]
+    out[36] = c102  # dD_dx[2,0,0]
+    out[37] = c89  # dD_dx[2,0,1]
+    out[38] = 0  # dD_dx[2,0,2]
+    out[39] = c87  # dD_dx[2,1,0]
+    out[40] = c108  # dD_dx[2,1,1]
+    out[41] = 0  # dD_dx[2,1,2]
+    out[42] = c104  # dD_dx[2,2,0]
+    out[43] = c105  # dD_dx[2,2,1]
+    out[44] = 0  # dD_dx[2,2,2]
+    out[45] = I2  # dA_dx[0,0]
+    out[46] = c17  # dA_dx[0,1]
+    out[47] = c17  # dA_dx[1,0]
+    out[48] = c74  # dA_dx[1,1]
+    out[49] = I3*c0 - c109*c113 + c109*c16 + 2*c110*c111 - c114*c115  # dAdot_dx[0]
+    out[50] = c0*(c10*c15 - c113) - c10*c114*c53*c65 - c109*c112*c115 + c110*c63 + c110*c71*tip3_0 + 4*c111*c15*c19  # dAdot_dx[1]
+    out[51] = I2*c103 + c116*c17  # dAdot_dxd[0]
+    out[52] = c103*c17 + c116*c74  # dAdot_dxd[1]
+
+
+@njit(cache=True)
 def coriolis(x, xd, par, eta, wts, B, tip, out):
     """Kernel 'coriolis' of scene driven_n1_nobg: out[0:18] = Cm[0,00], Cm[0,01], Cm[0,02], Cm[0,11], Cm[0,12], Cm[0,22], ...."""
     q0 = x[0]
@@ -265,4 +499,4 @@ def coriolis(x, xd, par, eta, wts, B, tip, out):
     out[17] = 0  # Cm[2,22]
 
 
-KERNELS = {'constraint': constraint, 'dynamics': dynamics, 'energy': energy, 'coriolis': coriolis}
+KERNELS = {'constraint': constraint, 'dynamics': dynamics, 'energy': energy, 'jacobian': jacobian, 'coriolis': coriolis}

@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=3, hub='locked', beam_gravity=True)
 # SymPy 1.14.0
-# SOURCE_HASH 9596a7d47729531c25abd1a8b2ff8004dcc83c6b454b1c66a741c6aad2641fb0
+# SOURCE_HASH 26b648255bdbda9379995f1d5bda1bc39628efed4963d61ef5396a87b9bc6f6f
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '9596a7d47729531c25abd1a8b2ff8004dcc83c6b454b1c66a741c6aad2641fb0'
+SOURCE_HASH = '26b648255bdbda9379995f1d5bda1bc39628efed4963d61ef5396a87b9bc6f6f'
 SCENE = {'name': 'locked_n3_bg', 'modes': 3, 'hub': 'locked', 'beam_gravity': True}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'q2', 'eA')
@@ -16,6 +16,7 @@ OUTPUTS = {
     'constraint': ('F', 'A[0]', 'A[1]', 'A[2]', 'A[3]'),
     'dynamics': ('D[0,0]', 'D[0,1]', 'D[0,2]', 'D[0,3]', 'D[1,0]', 'D[1,1]', 'D[1,2]', 'D[1,3]', 'D[2,0]', 'D[2,1]', 'D[2,2]', 'D[2,3]', 'D[3,0]', 'D[3,1]', 'D[3,2]', 'D[3,3]', 'h[0]', 'h[1]', 'h[2]', 'h[3]', 'G[0]', 'G[1]', 'G[2]', 'G[3]', 'F', 'A[0]', 'A[1]', 'A[2]', 'A[3]', 'Adot_xd'),
     'energy': ('T', 'U'),
+    'jacobian': ('dD_dx[0,0,0]', 'dD_dx[0,0,1]', 'dD_dx[0,0,2]', 'dD_dx[0,0,3]', 'dD_dx[0,1,0]', 'dD_dx[0,1,1]', 'dD_dx[0,1,2]', 'dD_dx[0,1,3]', 'dD_dx[0,2,0]', 'dD_dx[0,2,1]', 'dD_dx[0,2,2]', 'dD_dx[0,2,3]', 'dD_dx[0,3,0]', 'dD_dx[0,3,1]', 'dD_dx[0,3,2]', 'dD_dx[0,3,3]', 'dD_dx[1,0,0]', 'dD_dx[1,0,1]', 'dD_dx[1,0,2]', 'dD_dx[1,0,3]', 'dD_dx[1,1,0]', 'dD_dx[1,1,1]', 'dD_dx[1,1,2]', 'dD_dx[1,1,3]', 'dD_dx[1,2,0]', 'dD_dx[1,2,1]', 'dD_dx[1,2,2]', 'dD_dx[1,2,3]', 'dD_dx[1,3,0]', 'dD_dx[1,3,1]', 'dD_dx[1,3,2]', 'dD_dx[1,3,3]', 'dD_dx[2,0,0]', 'dD_dx[2,0,1]', 'dD_dx[2,0,2]', 'dD_dx[2,0,3]', 'dD_dx[2,1,0]', 'dD_dx[2,1,1]', 'dD_dx[2,1,2]', 'dD_dx[2,1,3]', 'dD_dx[2,2,0]', 'dD_dx[2,2,1]', 'dD_dx[2,2,2]', 'dD_dx[2,2,3]', 'dD_dx[2,3,0]', 'dD_dx[2,3,1]', 'dD_dx[2,3,2]', 'dD_dx[2,3,3]', 'dD_dx[3,0,0]', 'dD_dx[3,0,1]', 'dD_dx[3,0,2]', 'dD_dx[3,0,3]', 'dD_dx[3,1,0]', 'dD_dx[3,1,1]', 'dD_dx[3,1,2]', 'dD_dx[3,1,3]', 'dD_dx[3,2,0]', 'dD_dx[3,2,1]', 'dD_dx[3,2,2]', 'dD_dx[3,2,3]', 'dD_dx[3,3,0]', 'dD_dx[3,3,1]', 'dD_dx[3,3,2]', 'dD_dx[3,3,3]'),
 }
 
 
@@ -370,4 +371,180 @@ def energy(x, xd, par, eta, wts, B, tip, out):
     out[1] = I1 + I2 + M*g*((R + eA)*cos(theta) - (q0*tip0_0 + q1*tip0_1 + q2*tip0_2)*sin(theta))  # U
 
 
-KERNELS = {'constraint': constraint, 'dynamics': dynamics, 'energy': energy}
+@njit(cache=True)
+def jacobian(x, xd, par, eta, wts, B, tip, out):
+    """Kernel 'jacobian' of scene locked_n3_bg: out[0:64] = dD_dx[0,0,0], dD_dx[0,0,1], dD_dx[0,0,2], dD_dx[0,0,3], dD_dx[0,1,0], dD_dx[0,1,1], ...."""
+    q0 = x[0]
+    q1 = x[1]
+    q2 = x[2]
+    M = par[0]
+    rho = par[2]
+    tip0_0 = tip[0, 0]
+    tip1_0 = tip[1, 0]
+    tip2_0 = tip[2, 0]
+    tip0_1 = tip[0, 1]
+    tip1_1 = tip[1, 1]
+    tip2_1 = tip[2, 1]
+    tip0_2 = tip[0, 2]
+    tip1_2 = tip[1, 2]
+    tip2_2 = tip[2, 2]
+    I0 = 0.0
+    I1 = 0.0
+    I2 = 0.0
+    I3 = 0.0
+    I4 = 0.0
+    I5 = 0.0
+    I6 = 0.0
+    I7 = 0.0
+    I8 = 0.0
+    I9 = 0.0
+    I10 = 0.0
+    I11 = 0.0
+    I12 = 0.0
+    I13 = 0.0
+    I14 = 0.0
+    I15 = 0.0
+    I16 = 0.0
+    I17 = 0.0
+    for k in range(eta.shape[0]):
+        b0_0 = B[0, k, 0]
+        b1_0 = B[1, k, 0]
+        b0_1 = B[0, k, 1]
+        b1_1 = B[1, k, 1]
+        b0_2 = B[0, k, 2]
+        b1_2 = B[1, k, 2]
+        w_k = wts[k]
+        n0 = b1_0*q0 + b1_1*q1 + b1_2*q2
+        n1 = n0/sqrt(n0**2 + 1)
+        n2 = b0_0**2*n1
+        n3 = b0_1**2*n1
+        n4 = b0_2**2*n1
+        n5 = b0_0*n1
+        n6 = b0_1*n5
+        n7 = b0_2*n5
+        n8 = b0_1*b0_2*n1
+        I0 += w_k*(b1_0*n2)
+        I1 += w_k*(b1_1*n2)
+        I2 += w_k*(b1_2*n2)
+        I3 += w_k*(b1_0*n3)
+        I4 += w_k*(b1_1*n3)
+        I5 += w_k*(b1_2*n3)
+        I6 += w_k*(b1_0*n4)
+        I7 += w_k*(b1_1*n4)
+        I8 += w_k*(b1_2*n4)
+        I9 += w_k*(b1_0*n6)
+        I10 += w_k*(b1_1*n6)
+        I11 += w_k*(b1_2*n6)
+        I12 += w_k*(b1_0*n7)
+        I13 += w_k*(b1_1*n7)
+        I14 += w_k*(b1_2*n7)
+        I15 += w_k*(b1_0*n8)
+        I16 += w_k*(b1_1*n8)
+        I17 += w_k*(b1_2*n8)
+    c0 = M*tip0_0
+    c1 = c0*tip1_0
+    c2 = q0*tip1_0 + q1*tip1_1 + q2*tip1_2
+    c3 = rho*sqrt(c2**2 + 1)
+    c4 = I9*rho
+    c5 = I10*rho
+    c6 = I11*rho
+    c7 = c0*tip1_1
+    c8 = M*tip1_0
+    c9 = c8*tip0_1
+    c10 = c3*tip0_0
+    c11 = c10*tip0_1 + c7 + c9
+    c12 = I12*rho
+    c13 = I13*rho
+    c14 = I14*rho
+    c15 = c0*tip1_2
+    c16 = c8*tip0_2
+    c17 = c10*tip0_2 + c15 + c16
+    c18 = q0*tip2_0
+    c19 = q1*tip2_1
+    c20 = q2*tip2_2
+    c21 = c18 + c19 + c20
+    c22 = c2*c8
+    c23 = c0*c21 + c22
+    c24 = M*tip0_1
+    c25 = c24*tip1_1
+    c26 = I15*rho
+    c27 = I16*rho
+    c28 = I17*rho
+    c29 = c24*tip1_2
+    c30 = M*tip1_1
+    c31 = c30*tip0_2
+    c32 = c29 + c3*tip0_1*tip0_2 + c31
+    c33 = c2*c30
+    c34 = c21*c24 + c33
+    c35 = M*tip0_2
+    c36 = c35*tip1_2
+    c37 = M*c2
+    c38 = c37*tip1_2
+    c39 = c21*c35 + c38
+    out[0] = I0*rho  # dD_dx[0,0,0]
+    out[1] = I1*rho  # dD_dx[0,0,1]
+    out[2] = I2*rho  # dD_dx[0,0,2]
+    out[3] = 2*c1 + c3*tip0_0**2  # dD_dx[0,0,3]
+    out[4] = c4  # dD_dx[0,1,0]
+    out[5] = c5  # dD_dx[0,1,1]
+    out[6] = c6  # dD_dx[0,1,2]
+    out[7] = c11  # dD_dx[0,1,3]
+    out[8] = c12  # dD_dx[0,2,0]
+    out[9] = c13  # dD_dx[0,2,1]
+    out[10] = c14  # dD_dx[0,2,2]
+    out[11] = c17  # dD_dx[0,2,3]
+    out[12] = c1  # dD_dx[0,3,0]
+    out[13] = c7  # dD_dx[0,3,1]
+    out[14] = c15  # dD_dx[0,3,2]
+    out[15] = c23  # dD_dx[0,3,3]
+    out[16] = c4  # dD_dx[1,0,0]
+    out[17] = c5  # dD_dx[1,0,1]
+    out[18] = c6  # dD_dx[1,0,2]
+    out[19] = c11  # dD_dx[1,0,3]
+    out[20] = I3*rho  # dD_dx[1,1,0]
+    out[21] = I4*rho  # dD_dx[1,1,1]
+    out[22] = I5*rho  # dD_dx[1,1,2]
+    out[23] = 2*c25 + c3*tip0_1**2  # dD_dx[1,1,3]
+    out[24] = c26  # dD_dx[1,2,0]
+    out[25] = c27  # dD_dx[1,2,1]
+    out[26] = c28  # dD_dx[1,2,2]
+    out[27] = c32  # dD_dx[1,2,3]
+    out[28] = c9  # dD_dx[1,3,0]
+    out[29] = c25  # dD_dx[1,3,1]
+    out[30] = c29  # dD_dx[1,3,2]
+    out[31] = c34  # dD_dx[1,3,3]
+    out[32] = c12  # dD_dx[2,0,0]
+    out[33] = c13  # dD_dx[2,0,1]
+    out[34] = c14  # dD_dx[2,0,2]
+    out[35] = c17  # dD_dx[2,0,3]
+    out[36] = c26  # dD_dx[2,1,0]
+    out[37] = c27  # dD_dx[2,1,1]
+    out[38] = c28  # dD_dx[2,1,2]
+    out[39] = c32  # dD_dx[2,1,3]
+    out[40] = I6*rho  # dD_dx[2,2,0]
+    out[41] = I7*rho  # dD_dx[2,2,1]
+    out[42] = I8*rho  # dD_dx[2,2,2]
+    out[43] = c3*tip0_2**2 + 2*c36  # dD_dx[2,2,3]
+    out[44] = c16  # dD_dx[2,3,0]
+    out[45] = c31  # dD_dx[2,3,1]
+    out[46] = c36  # dD_dx[2,3,2]
+    out[47] = c39  # dD_dx[2,3,3]
+    out[48] = c1  # dD_dx[3,0,0]
+    out[49] = c7  # dD_dx[3,0,1]
+    out[50] = c15  # dD_dx[3,0,2]
+    out[51] = c23  # dD_dx[3,0,3]
+    out[52] = c9  # dD_dx[3,1,0]
+    out[53] = c25  # dD_dx[3,1,1]
+    out[54] = c29  # dD_dx[3,1,2]
+    out[55] = c34  # dD_dx[3,1,3]
+    out[56] = c16  # dD_dx[3,2,0]
+    out[57] = c31  # dD_dx[3,2,1]
+    out[58] = c36  # dD_dx[3,2,2]
+    out[59] = c39  # dD_dx[3,2,3]
+    out[60] = 2*c22  # dD_dx[3,3,0]
+    out[61] = 2*c33  # dD_dx[3,3,1]
+    out[62] = 2*c38  # dD_dx[3,3,2]
+    out[63] = c37*(2*c18 + 2*c19 + 2*c20)  # dD_dx[3,3,3]
+
+
+KERNELS = {'constraint': constraint, 'dynamics': dynamics, 'energy': energy, 'jacobian': jacobian}

@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=1, hub='prescribed', beam_gravity=True)
 # SymPy 1.14.0
-# SOURCE_HASH 25757724077b342b54d67a1c14786ed7755cd0e3d8ccd7a2041dd9201fa5518b
+# SOURCE_HASH 50bc37db4696474e802d00030a184086dbd69632157c59999377e23b896d5d71
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '25757724077b342b54d67a1c14786ed7755cd0e3d8ccd7a2041dd9201fa5518b'
+SOURCE_HASH = '50bc37db4696474e802d00030a184086dbd69632157c59999377e23b896d5d71'
 SCENE = {'name': 'prescribed_n1_bg', 'modes': 1, 'hub': 'prescribed', 'beam_gravity': True}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'eA', 'theta')
@@ -17,6 +17,7 @@ OUTPUTS = {
     'dynamics': ('D[0,0]', 'D[0,1]', 'D[0,2]', 'D[1,0]', 'D[1,1]', 'D[1,2]', 'h[0]', 'h[1]', 'G[0]', 'G[1]', 'F', 'A[0]', 'A[1]', 'Adot_xd'),
     'torque': ('D[2,0]', 'D[2,1]', 'D[2,2]', 'h[2]', 'G[2]'),
     'energy': ('T', 'U'),
+    'jacobian': ('df_dx[0,0]', 'df_dx[0,1]', 'df_dx[0,2]', 'df_dx[1,0]', 'df_dx[1,1]', 'df_dx[1,2]', 'df_dxd[0,0]', 'df_dxd[0,1]', 'df_dxd[0,2]', 'df_dxd[1,0]', 'df_dxd[1,1]', 'df_dxd[1,2]', 'dD_dx[0,0,0]', 'dD_dx[0,0,1]', 'dD_dx[0,0,2]', 'dD_dx[0,1,0]', 'dD_dx[0,1,1]', 'dD_dx[0,1,2]', 'dD_dx[0,2,0]', 'dD_dx[0,2,1]', 'dD_dx[0,2,2]', 'dD_dx[1,0,0]', 'dD_dx[1,0,1]', 'dD_dx[1,0,2]', 'dD_dx[1,1,0]', 'dD_dx[1,1,1]', 'dD_dx[1,1,2]', 'dD_dx[1,2,0]', 'dD_dx[1,2,1]', 'dD_dx[1,2,2]', 'dA_dx[0,0]', 'dA_dx[0,1]', 'dA_dx[1,0]', 'dA_dx[1,1]', 'dAdot_dx[0]', 'dAdot_dx[1]', 'dAdot_dxd[0]', 'dAdot_dxd[1]'),
 }
 
 
@@ -242,4 +243,210 @@ def energy(x, xd, par, eta, wts, B, tip, out):
     out[1] = I0 + I1 + M*g*(-c0*sin(theta) + c1*cos(theta))  # U
 
 
-KERNELS = {'constraint': constraint, 'dynamics': dynamics, 'torque': torque, 'energy': energy}
+@njit(cache=True)
+def jacobian(x, xd, par, eta, wts, B, tip, out):
+    """Kernel 'jacobian' of scene prescribed_n1_bg: out[0:38] = df_dx[0,0], df_dx[0,1], df_dx[0,2], df_dx[1,0], df_dx[1,1], df_dx[1,2], ...."""
+    q0 = x[0]
+    eA = x[1]
+    theta = x[2]
+    qd0 = xd[0]
+    eAd = xd[1]
+    thd = xd[2]
+    M = par[0]
+    EI = par[1]
+    rho = par[2]
+    g = par[3]
+    R = par[4]
+    tip0_0 = tip[0, 0]
+    tip1_0 = tip[1, 0]
+    tip2_0 = tip[2, 0]
+    tip3_0 = tip[3, 0]
+    I0 = 0.0
+    I1 = 0.0
+    I2 = 0.0
+    I3 = 0.0
+    I4 = 0.0
+    I5 = 0.0
+    I6 = 0.0
+    I7 = 0.0
+    I8 = 0.0
+    I9 = 0.0
+    for k in range(eta.shape[0]):
+        eta_k = eta[k]
+        b0_0 = B[0, k, 0]
+        b1_0 = B[1, k, 0]
+        b2_0 = B[2, k, 0]
+        w_k = wts[k]
+        n0 = b0_0**2
+        n1 = b1_0**2
+        n2 = q0**2
+        n3 = n1*n2
+        n4 = n3 + 1
+        n5 = sqrt(n4)
+        n6 = (1.0/n5)
+        n7 = n1*n6
+        n8 = R + eta_k
+        n9 = b0_0*q0
+        n10 = b1_0**4
+        n11 = n10/sqrt(n4)**3
+        n12 = n11*n2
+        n13 = (1.0/sqrt(n4)**5)
+        n14 = n0*n2
+        n15 = 2*n0*n5
+        n16 = n14 + n8**2
+        n17 = n16*n7
+        n18 = cos(theta)
+        n19 = g*rho
+        n20 = sin(theta)
+        n21 = EI*b2_0**2
+        n22 = n20*n9
+        n23 = n18*n8 - n22
+        I0 += w_k*(n0*n7*q0)
+        I1 += w_k*(n7*n8*n9)
+        I2 += w_k*(n1*n6 - n12)
+        I3 += w_k*(3*b1_0**6*n13*q0**3 - 3*n11*q0)
+        I4 += w_k*(n0*n1*n6 - n11*n14)
+        I5 += w_k*(n15*q0 + n17*q0)
+        I6 += w_k*(-b0_0*n18*n19*n5 + g*n1*n6*q0*rho*(-n18*n9 - n20*n8))
+        I7 += w_k*((17.5)*n10*n21*q0**4/sqrt(n4)**9 + n13*n21 - 12.5*n21*n3/sqrt(n4)**7)
+        I8 += w_k*(g*n1*n23*n6*rho - n12*n19*n23 - 2*n19*n22*n7)
+        I9 += w_k*(4*n0*n3*n6 - n12*n16 + n15 + n17)
+    c0 = qd0**2
+    c1 = (0.5)*rho
+    c2 = c0*c1
+    c3 = eAd**2
+    c4 = M*tip0_0
+    c5 = c4*tip2_0
+    c6 = thd**2
+    c7 = tip0_0**2
+    c8 = M*c7
+    c9 = eAd*qd0
+    c10 = tip1_0**2
+    c11 = q0**2
+    c12 = c10*c11
+    c13 = c12 + 1
+    c14 = sqrt(c13)
+    c15 = (1.0/c14)
+    c16 = c10*c15
+    c17 = c16*q0
+    c18 = c17*rho
+    c19 = eAd*thd
+    c20 = R + eA
+    c21 = q0*tip3_0
+    c22 = M*tip1_0
+    c23 = q0*tip2_0
+    c24 = c22*c23
+    c25 = 2*c22
+    c26 = c25*tip0_0
+    c27 = c26*q0
+    c28 = 2*q0
+    c29 = c11*c7
+    c30 = c20**2 + c29
+    c31 = c17*c30
+    c32 = M*c10
+    c33 = c14*rho
+    c34 = c33*tip0_0
+    c35 = c34*tip1_0
+    c36 = c15*tip1_0
+    c37 = c29*c36*tip2_0
+    c38 = (0.5)*M
+    c39 = c20*c38*tip2_0
+    c40 = c20*tip1_0
+    c41 = c11*tip2_0
+    c42 = c15*c40*c41*tip0_0
+    c43 = (0.5)*c32
+    c44 = (0.5)*c4
+    c45 = c44*tip2_0
+    c46 = c17*c2*c7
+    c47 = tip2_0**2
+    c48 = EI/sqrt(c13)**5
+    c49 = sin(theta)
+    c50 = q0**3
+    c51 = (1.0/sqrt(c13)**7)
+    c52 = c49*q0
+    c53 = cos(theta)
+    c54 = g*(c20*c53 - c52*tip0_0)
+    c55 = -2.5*EI*c10*c47*c50*c51 - M*c49*g*tip1_0 - c14*c49*g*rho*tip0_0 + c18*c54 + c47*c48*q0
+    c56 = c33*c7
+    c57 = c23*c3
+    c58 = c11*c3
+    c59 = c47*c58
+    c60 = c21*c44
+    c61 = q0**4
+    c62 = c33*g
+    c63 = c36*c41
+    c64 = c1*c14
+    c65 = c64*tip0_0
+    c66 = c1*c42 + c22 + c40*c64 + c65
+    c67 = qd0*thd
+    c68 = 2*tip0_0
+    c69 = c11*tip1_0
+    c70 = 2*R + c68*c69 + 2*eA
+    c71 = c53*q0
+    c72 = I0*rho
+    c73 = c22*tip0_0
+    c74 = (0.5)*c73
+    c75 = c56 + (1.5)*c73
+    c76 = c20*tip1_0 - tip0_0
+    c77 = M*c76
+    c78 = c20*c22
+    c79 = c20*c34 + c4 + c78
+    c80 = -0.5*c77 + c79
+    c81 = 2*thd
+    c82 = c23*c44
+    c83 = (1.5)*M*c10*q0 - c82
+    c84 = c43*q0 + c82
+    c85 = c20*c65 + c44 + (0.5)*c78
+    c86 = -c85
+    c87 = M*c76 - c85
+    c88 = c25*c41
+    c89 = c32*q0
+    c90 = c5*q0 + c89
+    c91 = 2*c9
+    c92 = (1.0/sqrt(c13)**3)
+    c93 = c11*c92*tip1_0**4
+    c94 = c3*c92
+    c95 = c50*tip1_0**3*tip2_0
+    c96 = 2*qd0
+    c97 = 2*eAd
+    out[0] = -I4*c2 - I7 - I8 - c18*c19*c20*tip0_0 - c18*c7*c9 - c3*c5 - c6*(-I9*c1 - c8)  # df_dx[0,0]
+    out[1] = (0.5)*M*c20*eAd*thd*tip2_0 - c19*(c25 + c33*c40 + c34 + c39 + c42*rho) - c3*(c21*c4 + c24) - c43*c9 - c45*c9 - c46 - c55 - c6*(-c1*(c14*c28*c7 + c31) - c27) - c9*((1.5)*c32 + 2*c35 + c37*rho + (1.5)*c5)  # df_dx[0,1]
+    out[2] = -I6 + M*c53*g*tip0_0  # df_dx[0,2]
+    out[3] = c10*c15*c20*q0*qd0*rho*thd*tip0_0 - c25*c57 + c46 - c55 - c6*(-c1*c31 - c27 - c56*q0) - c9*(c43 + c45) - c9*((1.5)*M*c10 - c45)  # df_dx[1,0]
+    out[4] = (2.5)*EI*c51*c61*tip1_0*tip2_0**3 + M*c49*g*q0*tip2_0 - M*c59 - c0*(-c1*c37 - c35) - c22*c58*tip3_0 - c41*c48*tip3_0 - c54*c63*rho - c6*(-c1*c30*c63 - c38*(2*c12 + c41*c68 + 2) - c64*c70) - c62*(-c52*tip1_0 + c53) - c67*(-c39 - c66) - c67*(c39 - c66) - c9*((1.5)*c24 + c60) - c9*((2.5)*M*q0*tip1_0*tip2_0 - c60)  # df_dx[1,1]
+    out[5] = -M*g*(-c49 - c71*tip1_0) - c62*(-c20*c49 - c71*tip0_0)  # df_dx[1,2]
+    out[6] = -c72*qd0 - c74*eAd - c75*eAd  # df_dxd[0,0]
+    out[7] = (0.5)*M*c76*thd - c28*c5*eAd - c74*qd0 - c75*qd0 - c80*thd  # df_dxd[0,1]
+    out[8] = (0.5)*M*c76*eAd - c80*eAd - c81*(-I5*c1 - c8*q0)  # df_dxd[0,2]
+    out[9] = c14*c7*qd0*rho - c83*eAd - c84*eAd - c86*thd - c87*thd  # df_dxd[1,0]
+    out[10] = -c83*qd0 - c84*qd0 - c88*eAd  # df_dxd[1,1]
+    out[11] = -c81*(-c30*c64 - c38*c70) - c86*qd0 - c87*qd0  # df_dxd[1,2]
+    out[12] = c72  # dD_dx[0,0,0]
+    out[13] = c26 + c56  # dD_dx[0,0,1]
+    out[14] = 0  # dD_dx[0,0,2]
+    out[15] = c73  # dD_dx[0,1,0]
+    out[16] = c90  # dD_dx[0,1,1]
+    out[17] = 0  # dD_dx[0,1,2]
+    out[18] = I1*rho  # dD_dx[0,2,0]
+    out[19] = c79  # dD_dx[0,2,1]
+    out[20] = 0  # dD_dx[0,2,2]
+    out[21] = c73  # dD_dx[1,0,0]
+    out[22] = c90  # dD_dx[1,0,1]
+    out[23] = 0  # dD_dx[1,0,2]
+    out[24] = 2*c89  # dD_dx[1,1,0]
+    out[25] = c88  # dD_dx[1,1,1]
+    out[26] = 0  # dD_dx[1,1,2]
+    out[27] = c77  # dD_dx[1,2,0]
+    out[28] = M*c20*c23  # dD_dx[1,2,1]
+    out[29] = 0  # dD_dx[1,2,2]
+    out[30] = I2  # dA_dx[0,0]
+    out[31] = c17  # dA_dx[0,1]
+    out[32] = c17  # dA_dx[1,0]
+    out[33] = c63  # dA_dx[1,1]
+    out[34] = I3*c0 + c16*c91 + 2*c36*c57 - c91*c93 - c94*c95  # dAdot_dx[0]
+    out[35] = c0*(c10*c15 - c93) - c10*c47*c61*c94 + c15*c3*c69*tip3_0 + c15*c59 + 4*c23*c36*c9 - c91*c92*c95  # dAdot_dx[1]
+    out[36] = I2*c96 + c17*c97  # dAdot_dxd[0]
+    out[37] = c17*c96 + c63*c97  # dAdot_dxd[1]
+
+
+KERNELS = {'constraint': constraint, 'dynamics': dynamics, 'torque': torque, 'energy': energy, 'jacobian': jacobian}

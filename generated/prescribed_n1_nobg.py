@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=1, hub='prescribed', beam_gravity=False)
 # SymPy 1.14.0
-# SOURCE_HASH 11ef0de43df2a01170e482e56d3c7cb659c822f86d0816a58fd2f926b45558c7
+# SOURCE_HASH d832177f5e1ba6256ed6fae88506d58387be9a11e4af57557dabf9bea667e9f7
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '11ef0de43df2a01170e482e56d3c7cb659c822f86d0816a58fd2f926b45558c7'
+SOURCE_HASH = 'd832177f5e1ba6256ed6fae88506d58387be9a11e4af57557dabf9bea667e9f7'
 SCENE = {'name': 'prescribed_n1_nobg', 'modes': 1, 'hub': 'prescribed', 'beam_gravity': False}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'eA', 'theta')
@@ -17,6 +17,7 @@ OUTPUTS = {
     'dynamics': ('D[0,0]', 'D[0,1]', 'D[0,2]', 'D[1,0]', 'D[1,1]', 'D[1,2]', 'h[0]', 'h[1]', 'G[0]', 'G[1]', 'F', 'A[0]', 'A[1]', 'Adot_xd'),
     'torque': ('D[2,0]', 'D[2,1]', 'D[2,2]', 'h[2]', 'G[2]'),
     'energy': ('T', 'U'),
+    'jacobian': ('df_dx[0,0]', 'df_dx[0,1]', 'df_dx[0,2]', 'df_dx[1,0]', 'df_dx[1,1]', 'df_dx[1,2]', 'df_dxd[0,0]', 'df_dxd[0,1]', 'df_dxd[0,2]', 'df_dxd[1,0]', 'df_dxd[1,1]', 'df_dxd[1,2]', 'dD_dx[0,0,0]', 'dD_dx[0,0,1]', 'dD_dx[0,0,2]', 'dD_dx[0,1,0]', 'dD_dx[0,1,1]', 'dD_dx[0,1,2]', 'dD_dx[0,2,0]', 'dD_dx[0,2,1]', 'dD_dx[0,2,2]', 'dD_dx[1,0,0]', 'dD_dx[1,0,1]', 'dD_dx[1,0,2]', 'dD_dx[1,1,0]', 'dD_dx[1,1,1]', 'dD_dx[1,1,2]', 'dD_dx[1,2,0]', 'dD_dx[1,2,1]', 'dD_dx[1,2,2]', 'dA_dx[0,0]', 'dA_dx[0,1]', 'dA_dx[1,0]', 'dA_dx[1,1]', 'dAdot_dx[0]', 'dAdot_dx[1]', 'dAdot_dxd[0]', 'dAdot_dxd[1]'),
 }
 
 
@@ -230,4 +231,199 @@ def energy(x, xd, par, eta, wts, B, tip, out):
     out[1] = I0 + M*g*(-c0*sin(theta) + c1*cos(theta))  # U
 
 
-KERNELS = {'constraint': constraint, 'dynamics': dynamics, 'torque': torque, 'energy': energy}
+@njit(cache=True)
+def jacobian(x, xd, par, eta, wts, B, tip, out):
+    """Kernel 'jacobian' of scene prescribed_n1_nobg: out[0:38] = df_dx[0,0], df_dx[0,1], df_dx[0,2], df_dx[1,0], df_dx[1,1], df_dx[1,2], ...."""
+    q0 = x[0]
+    eA = x[1]
+    theta = x[2]
+    qd0 = xd[0]
+    eAd = xd[1]
+    thd = xd[2]
+    M = par[0]
+    EI = par[1]
+    rho = par[2]
+    g = par[3]
+    R = par[4]
+    tip0_0 = tip[0, 0]
+    tip1_0 = tip[1, 0]
+    tip2_0 = tip[2, 0]
+    tip3_0 = tip[3, 0]
+    I0 = 0.0
+    I1 = 0.0
+    I2 = 0.0
+    I3 = 0.0
+    I4 = 0.0
+    I5 = 0.0
+    I6 = 0.0
+    I7 = 0.0
+    for k in range(eta.shape[0]):
+        eta_k = eta[k]
+        b0_0 = B[0, k, 0]
+        b1_0 = B[1, k, 0]
+        b2_0 = B[2, k, 0]
+        w_k = wts[k]
+        n0 = b0_0**2
+        n1 = b1_0**2
+        n2 = q0**2
+        n3 = n1*n2
+        n4 = n3 + 1
+        n5 = sqrt(n4)
+        n6 = (1.0/n5)
+        n7 = n1*n6
+        n8 = R + eta_k
+        n9 = b1_0**4
+        n10 = n9/sqrt(n4)**3
+        n11 = n10*n2
+        n12 = (1.0/sqrt(n4)**5)
+        n13 = n0*n2
+        n14 = 2*n0*n5
+        n15 = n13 + n8**2
+        n16 = n15*n7
+        n17 = EI*b2_0**2
+        I0 += w_k*(n0*n7*q0)
+        I1 += w_k*(b0_0*n7*n8*q0)
+        I2 += w_k*(n1*n6 - n11)
+        I3 += w_k*(3*b1_0**6*n12*q0**3 - 3*n10*q0)
+        I4 += w_k*(n0*n1*n6 - n10*n13)
+        I5 += w_k*(n14*q0 + n16*q0)
+        I6 += w_k*(n12*n17 - 12.5*n17*n3/sqrt(n4)**7 + (17.5)*n17*n9*q0**4/sqrt(n4)**9)
+        I7 += w_k*(4*n0*n3*n6 - n11*n15 + n14 + n16)
+    c0 = qd0**2
+    c1 = (0.5)*rho
+    c2 = c0*c1
+    c3 = eAd**2
+    c4 = M*tip0_0
+    c5 = c4*tip2_0
+    c6 = thd**2
+    c7 = tip0_0**2
+    c8 = M*c7
+    c9 = eAd*qd0
+    c10 = tip1_0**2
+    c11 = q0**2
+    c12 = c10*c11
+    c13 = c12 + 1
+    c14 = sqrt(c13)
+    c15 = (1.0/c14)
+    c16 = c10*c15
+    c17 = c16*q0
+    c18 = c17*c7
+    c19 = eAd*thd
+    c20 = R + eA
+    c21 = rho*tip0_0
+    c22 = q0*tip3_0
+    c23 = M*tip1_0
+    c24 = q0*tip2_0
+    c25 = c23*c24
+    c26 = 2*c23
+    c27 = c26*tip0_0
+    c28 = c27*q0
+    c29 = 2*q0
+    c30 = c11*c7
+    c31 = c20**2 + c30
+    c32 = c17*c31
+    c33 = M*c10
+    c34 = c14*rho
+    c35 = c34*tip0_0
+    c36 = c35*tip1_0
+    c37 = c15*tip1_0
+    c38 = c30*c37*tip2_0
+    c39 = (0.5)*M
+    c40 = c20*c39*tip2_0
+    c41 = c20*tip1_0
+    c42 = c11*tip2_0
+    c43 = c15*c41*c42
+    c44 = (0.5)*c33
+    c45 = (0.5)*c4
+    c46 = c45*tip2_0
+    c47 = c18*c2
+    c48 = tip2_0**2
+    c49 = EI/sqrt(c13)**5
+    c50 = sin(theta)
+    c51 = q0**3
+    c52 = (1.0/sqrt(c13)**7)
+    c53 = -2.5*EI*c10*c48*c51*c52 - M*c50*g*tip1_0 + c48*c49*q0
+    c54 = cos(theta)
+    c55 = c34*c7
+    c56 = c11*c3
+    c57 = c48*c56
+    c58 = c22*c45
+    c59 = q0**4
+    c60 = c1*c14
+    c61 = c60*tip0_0
+    c62 = c1*c43*tip0_0 + c23 + c41*c60 + c61
+    c63 = qd0*thd
+    c64 = 2*tip0_0
+    c65 = c11*tip1_0
+    c66 = 2*R + c64*c65 + 2*eA
+    c67 = c37*c42
+    c68 = q0*tip1_0
+    c69 = I0*rho
+    c70 = c23*tip0_0
+    c71 = (0.5)*c70
+    c72 = c55 + (1.5)*c70
+    c73 = c20*tip1_0 - tip0_0
+    c74 = M*c73
+    c75 = c20*c23
+    c76 = c20*c35 + c4 + c75
+    c77 = -0.5*c74 + c76
+    c78 = 2*thd
+    c79 = c24*c45
+    c80 = (1.5)*M*c10*q0 - c79
+    c81 = c44*q0 + c79
+    c82 = c20*c61 + c45 + (0.5)*c75
+    c83 = -c82
+    c84 = M*c73 - c82
+    c85 = c26*c42
+    c86 = c33*q0
+    c87 = c5*q0 + c86
+    c88 = 2*c9
+    c89 = c15*c3
+    c90 = c68*tip2_0
+    c91 = (1.0/sqrt(c13)**3)
+    c92 = c11*c91*tip1_0**4
+    c93 = c3*c91
+    c94 = c51*tip1_0**3*tip2_0
+    c95 = 2*qd0
+    c96 = 2*eAd
+    out[0] = -I4*c2 - I6 - c17*c19*c20*c21 - c18*c9*rho - c3*c5 - c6*(-I7*c1 - c8)  # df_dx[0,0]
+    out[1] = (0.5)*M*c20*eAd*thd*tip2_0 - c19*(c21*c43 + c26 + c34*c41 + c35 + c40) - c3*(c22*c4 + c25) - c44*c9 - c46*c9 - c47 - c53 - c6*(-c1*(c14*c29*c7 + c32) - c28) - c9*((1.5)*c33 + 2*c36 + c38*rho + (1.5)*c5)  # df_dx[0,1]
+    out[2] = c4*c54*g  # df_dx[0,2]
+    out[3] = c10*c15*c20*q0*qd0*rho*thd*tip0_0 - c24*c26*c3 + c47 - c53 - c6*(-c1*c32 - c28 - c55*q0) - c9*(c44 + c46) - c9*((1.5)*M*c10 - c46)  # df_dx[1,0]
+    out[4] = (2.5)*EI*c52*c59*tip1_0*tip2_0**3 + M*c50*g*q0*tip2_0 - M*c57 - c0*(-c1*c38 - c36) - c23*c56*tip3_0 - c42*c49*tip3_0 - c6*(-c1*c31*c67 - c39*(2*c12 + c42*c64 + 2) - c60*c66) - c63*(-c40 - c62) - c63*(c40 - c62) - c9*((1.5)*c25 + c58) - c9*((2.5)*M*q0*tip1_0*tip2_0 - c58)  # df_dx[1,1]
+    out[5] = -M*g*(-c50 - c54*c68)  # df_dx[1,2]
+    out[6] = -c69*qd0 - c71*eAd - c72*eAd  # df_dxd[0,0]
+    out[7] = (0.5)*M*c73*thd - c29*c5*eAd - c71*qd0 - c72*qd0 - c77*thd  # df_dxd[0,1]
+    out[8] = (0.5)*M*c73*eAd - c77*eAd - c78*(-I5*c1 - c8*q0)  # df_dxd[0,2]
+    out[9] = c14*c7*qd0*rho - c80*eAd - c81*eAd - c83*thd - c84*thd  # df_dxd[1,0]
+    out[10] = -c80*qd0 - c81*qd0 - c85*eAd  # df_dxd[1,1]
+    out[11] = -c78*(-c31*c60 - c39*c66) - c83*qd0 - c84*qd0  # df_dxd[1,2]
+    out[12] = c69  # dD_dx[0,0,0]
+    out[13] = c27 + c55  # dD_dx[0,0,1]
+    out[14] = 0  # dD_dx[0,0,2]
+    out[15] = c70  # dD_dx[0,1,0]
+    out[16] = c87  # dD_dx[0,1,1]
+    out[17] = 0  # dD_dx[0,1,2]
+    out[18] = I1*rho  # dD_dx[0,2,0]
+    out[19] = c76  # dD_dx[0,2,1]
+    out[20] = 0  # dD_dx[0,2,2]
+    out[21] = c70  # dD_dx[1,0,0]
+    out[22] = c87  # dD_dx[1,0,1]
+    out[23] = 0  # dD_dx[1,0,2]
+    out[24] = 2*c86  # dD_dx[1,1,0]
+    out[25] = c85  # dD_dx[1,1,1]
+    out[26] = 0  # dD_dx[1,1,2]
+    out[27] = c74  # dD_dx[1,2,0]
+    out[28] = M*c20*c24  # dD_dx[1,2,1]
+    out[29] = 0  # dD_dx[1,2,2]
+    out[30] = I2  # dA_dx[0,0]
+    out[31] = c17  # dA_dx[0,1]
+    out[32] = c17  # dA_dx[1,0]
+    out[33] = c67  # dA_dx[1,1]
+    out[34] = I3*c0 + c16*c88 - c88*c92 + 2*c89*c90 - c93*c94  # dAdot_dx[0]
+    out[35] = c0*(c10*c15 - c92) - c10*c48*c59*c93 + c15*c57 + 4*c15*c9*c90 + c65*c89*tip3_0 - c88*c91*c94  # dAdot_dx[1]
+    out[36] = I2*c95 + c17*c96  # dAdot_dxd[0]
+    out[37] = c17*c95 + c67*c96  # dAdot_dxd[1]
+
+
+KERNELS = {'constraint': constraint, 'dynamics': dynamics, 'torque': torque, 'energy': energy, 'jacobian': jacobian}

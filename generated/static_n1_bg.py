@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=1, hub='static', beam_gravity=True)
 # SymPy 1.14.0
-# SOURCE_HASH de8c0e2b5874c2e57454e3f5ad055b492bb555193c3d013931ec08c53b1da4e3
+# SOURCE_HASH 80cb56952f07101d012ae5144af3879c9dfaae5da4460f28686b04a3a798ee1d
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = 'de8c0e2b5874c2e57454e3f5ad055b492bb555193c3d013931ec08c53b1da4e3'
+SOURCE_HASH = '80cb56952f07101d012ae5144af3879c9dfaae5da4460f28686b04a3a798ee1d'
 SCENE = {'name': 'static_n1_bg', 'modes': 1, 'hub': 'static', 'beam_gravity': True}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'eA')

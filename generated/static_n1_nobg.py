@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=1, hub='static', beam_gravity=False)
 # SymPy 1.14.0
-# SOURCE_HASH 6375e7308f36b3a8bb4a51ce8d64abc50d4709bf506a5bef8a00d764e697d111
+# SOURCE_HASH 0b0217fe802757f1c1a2c3d1446b4fbc3ec6a9121cc9ea0296530b6beaefcc3b
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '6375e7308f36b3a8bb4a51ce8d64abc50d4709bf506a5bef8a00d764e697d111'
+SOURCE_HASH = '0b0217fe802757f1c1a2c3d1446b4fbc3ec6a9121cc9ea0296530b6beaefcc3b'
 SCENE = {'name': 'static_n1_nobg', 'modes': 1, 'hub': 'static', 'beam_gravity': False}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'eA')

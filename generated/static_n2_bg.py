@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=2, hub='static', beam_gravity=True)
 # SymPy 1.14.0
-# SOURCE_HASH 204c68e60bf43fc07082e7a876f2a0373017af3fed244d24899207c58844d998
+# SOURCE_HASH f4741bf37c7203a92c8e3cf601b30c7d8b7e3ce7f4583b3a9c63420c95105456
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '204c68e60bf43fc07082e7a876f2a0373017af3fed244d24899207c58844d998'
+SOURCE_HASH = 'f4741bf37c7203a92c8e3cf601b30c7d8b7e3ce7f4583b3a9c63420c95105456'
 SCENE = {'name': 'static_n2_bg', 'modes': 2, 'hub': 'static', 'beam_gravity': True}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'eA')

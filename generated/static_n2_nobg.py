@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=2, hub='static', beam_gravity=False)
 # SymPy 1.14.0
-# SOURCE_HASH 916bb7309f1c6ae3dbabc26daaf6838a15601edc820cf6e15fd35fae102ee713
+# SOURCE_HASH 59353fa6d714856445d768ddb7c51aba954d6fccdb892f3566766e24b78abb34
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '916bb7309f1c6ae3dbabc26daaf6838a15601edc820cf6e15fd35fae102ee713'
+SOURCE_HASH = '59353fa6d714856445d768ddb7c51aba954d6fccdb892f3566766e24b78abb34'
 SCENE = {'name': 'static_n2_nobg', 'modes': 2, 'hub': 'static', 'beam_gravity': False}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'eA')

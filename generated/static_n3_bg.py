@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=3, hub='static', beam_gravity=True)
 # SymPy 1.14.0
-# SOURCE_HASH 999026865b9cbfe7b11ab1db61fce218089b7cb04969c9e38339607b2608c599
+# SOURCE_HASH 623cc379865a8cf353949235308aeee6d85c06417121f5e2afc042a830c04913
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '999026865b9cbfe7b11ab1db61fce218089b7cb04969c9e38339607b2608c599'
+SOURCE_HASH = '623cc379865a8cf353949235308aeee6d85c06417121f5e2afc042a830c04913'
 SCENE = {'name': 'static_n3_bg', 'modes': 3, 'hub': 'static', 'beam_gravity': True}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'q2', 'eA')

@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=3, hub='static', beam_gravity=False)
 # SymPy 1.14.0
-# SOURCE_HASH d1e34cc3ba5b0aa26ce47b7e57ca3dcb71808191beaff0567ff6113c44131ae7
+# SOURCE_HASH 5443ec86d039e2f4ad52056acf422de1b2e7f366c4fca235029ed14acecdba26
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = 'd1e34cc3ba5b0aa26ce47b7e57ca3dcb71808191beaff0567ff6113c44131ae7'
+SOURCE_HASH = '5443ec86d039e2f4ad52056acf422de1b2e7f366c4fca235029ed14acecdba26'
 SCENE = {'name': 'static_n3_nobg', 'modes': 3, 'hub': 'static', 'beam_gravity': False}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'q2', 'eA')

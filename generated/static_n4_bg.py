@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=4, hub='static', beam_gravity=True)
 # SymPy 1.14.0
-# SOURCE_HASH 1e7d50928e8e64893dc82f4e4eb7ee179a653304bcf0c7103ad617908cb7acaa
+# SOURCE_HASH e8d826ca87be874b4e1d3f6566d143038ba59678ea75ed72b7bd4feebe52deda
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '1e7d50928e8e64893dc82f4e4eb7ee179a653304bcf0c7103ad617908cb7acaa'
+SOURCE_HASH = 'e8d826ca87be874b4e1d3f6566d143038ba59678ea75ed72b7bd4feebe52deda'
 SCENE = {'name': 'static_n4_bg', 'modes': 4, 'hub': 'static', 'beam_gravity': True}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'q2', 'q3', 'eA')

@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=4, hub='static', beam_gravity=False)
 # SymPy 1.14.0
-# SOURCE_HASH 8e316c2009a24baed1b694747328c57ed21638d8c22664e81e00493318f4e426
+# SOURCE_HASH b61177dc1937a0077f16279212609d681723d6c1449e99a0ef60a6bfb61f1ec5
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '8e316c2009a24baed1b694747328c57ed21638d8c22664e81e00493318f4e426'
+SOURCE_HASH = 'b61177dc1937a0077f16279212609d681723d6c1449e99a0ef60a6bfb61f1ec5'
 SCENE = {'name': 'static_n4_nobg', 'modes': 4, 'hub': 'static', 'beam_gravity': False}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'q2', 'q3', 'eA')

@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=6, hub='static', beam_gravity=True)
 # SymPy 1.14.0
-# SOURCE_HASH 6fbdb36807264531d2c2008959fe0db0e44ae3ed14e5394057c3f0b8da768e6d
+# SOURCE_HASH 91cc5be29b2977dd68766ca885bbd98c3d7159cb1d5d60230ba9620b7786306c
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '6fbdb36807264531d2c2008959fe0db0e44ae3ed14e5394057c3f0b8da768e6d'
+SOURCE_HASH = '91cc5be29b2977dd68766ca885bbd98c3d7159cb1d5d60230ba9620b7786306c'
 SCENE = {'name': 'static_n6_bg', 'modes': 6, 'hub': 'static', 'beam_gravity': True}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'q2', 'q3', 'q4', 'q5', 'eA')

@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=6, hub='static', beam_gravity=False)
 # SymPy 1.14.0
-# SOURCE_HASH a35484f9e67d9a58ae1e4fc87b25ded675dec213b04feb4ce14c961db5858cf6
+# SOURCE_HASH 6f5744e7158fbd36d4b12fb10881ea5ff72d784feacdc117b3fd8a194c984eff
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = 'a35484f9e67d9a58ae1e4fc87b25ded675dec213b04feb4ce14c961db5858cf6'
+SOURCE_HASH = '6f5744e7158fbd36d4b12fb10881ea5ff72d784feacdc117b3fd8a194c984eff'
 SCENE = {'name': 'static_n6_nobg', 'modes': 6, 'hub': 'static', 'beam_gravity': False}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'q2', 'q3', 'q4', 'q5', 'eA')

@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=8, hub='static', beam_gravity=True)
 # SymPy 1.14.0
-# SOURCE_HASH 804eaef79f5a3d06e0068725e1a4caae9af5bcb955f5e9f507d5af0f28e192d8
+# SOURCE_HASH 56027189227bab0af18b58ca434259a3b2ba574b0aa228d0450ac96834a57e8b
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '804eaef79f5a3d06e0068725e1a4caae9af5bcb955f5e9f507d5af0f28e192d8'
+SOURCE_HASH = '56027189227bab0af18b58ca434259a3b2ba574b0aa228d0450ac96834a57e8b'
 SCENE = {'name': 'static_n8_bg', 'modes': 8, 'hub': 'static', 'beam_gravity': True}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'q2', 'q3', 'q4', 'q5', 'q6', 'q7', 'eA')

@@ -2,13 +2,13 @@
 # Made by: python -m derive --out generated
 # From: derive/ (energies.py, equations.py, codegen.py, scenes.py) for Scene(modes=8, hub='static', beam_gravity=False)
 # SymPy 1.14.0
-# SOURCE_HASH 37b969c47750018701139924963c87b9c37438eb883cdaf0330f3004c0801302
+# SOURCE_HASH b9dc8dc79683211ecf02d37f2f6b6aec2cbd94a43ce189db5795d5d8ffdedf57
 
 from math import cos, sin, sqrt
 
 from numba import njit
 
-SOURCE_HASH = '37b969c47750018701139924963c87b9c37438eb883cdaf0330f3004c0801302'
+SOURCE_HASH = 'b9dc8dc79683211ecf02d37f2f6b6aec2cbd94a43ce189db5795d5d8ffdedf57'
 SCENE = {'name': 'static_n8_nobg', 'modes': 8, 'hub': 'static', 'beam_gravity': False}
 PARAMS = ('M', 'EI', 'rho', 'g', 'R', 'J', 'L', 'theta')
 COORDINATES = ('q0', 'q1', 'q2', 'q3', 'q4', 'q5', 'q6', 'q7', 'eA')

@@ -254,3 +254,43 @@ def test_runtime_imports_without_sympy():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip().endswith("ok")
+
+
+@pytest.mark.parametrize("hub,n", [("driven", 1), ("driven", 2), ("locked", 1), ("prescribed", 2)])
+def test_jacobian_kernel_matches_finite_differences(hub, n):
+    """The generated partial derivatives for implicit integrators (df/dx, df/dxd with
+    f = -h - G, dD/dx, dA/dx, d(Adot xd)/dx, d(Adot xd)/dxd) against central differences
+    of the dynamics kernel."""
+    mod = load_scene(hub, n, False)
+    rng = np.random.default_rng(50 + n)
+    m = len(mod.COORDINATES)
+    rows = n + 1 if hub == "prescribed" else m
+    x, xd, th = _state(rng, n, hub=(m == n + 2))
+
+    def parts(xv, xdv):
+        d = _ev(mod, "dynamics", xv, xdv, th=th)
+        f = -(_vec(d, "h", rows) + _vec(d, "G", rows))
+        D = np.array([[d[f"D[{i},{j}]"] for j in range(m)] for i in range(rows)])
+        return f, D, _vec(d, "A", n + 1), d["Adot_xd"]
+
+    J = _ev(mod, "jacobian", x, xd, th=th)
+    for k in range(m):
+        s = 1e-6 * (PAR[6] if k == n else 1.0)
+        e = np.eye(m)[k] * s
+        fp, Dp, Ap, ap = parts(x + e, xd)
+        fm, Dm, Am, am = parts(x - e, xd)
+        for a in range(rows):
+            assert J[f"df_dx[{a},{k}]"] == pytest.approx((fp[a] - fm[a]) / (2 * s), rel=1e-5, abs=1e-8)
+            for j in range(m):
+                assert J[f"dD_dx[{a},{j},{k}]"] == pytest.approx((Dp[a, j] - Dm[a, j]) / (2 * s), rel=1e-5, abs=1e-10)
+        if k <= n:
+            for i in range(n + 1):
+                assert J[f"dA_dx[{i},{k}]"] == pytest.approx((Ap[i] - Am[i]) / (2 * s), rel=1e-5, abs=1e-9)
+            assert J[f"dAdot_dx[{k}]"] == pytest.approx((ap - am) / (2 * s), rel=1e-5, abs=1e-8)
+        ev = np.eye(m)[k] * 1e-6
+        fp, _, _, ap = parts(x, xd + ev)
+        fm, _, _, am = parts(x, xd - ev)
+        for a in range(rows):
+            assert J[f"df_dxd[{a},{k}]"] == pytest.approx((fp[a] - fm[a]) / 2e-6, rel=1e-5, abs=1e-8)
+        if k <= n:
+            assert J[f"dAdot_dxd[{k}]"] == pytest.approx((ap - am) / 2e-6, rel=1e-5, abs=1e-8)
