@@ -10,11 +10,15 @@ all quantities SI throughout the API.
 >>> [e.stable for e in m.equilibria(0.0)]
 [True, False, True]
 """
-from . import elastica
+from . import config, elastica, sweep
+from .dynamics import Driven, Prescribed, SimulationResult
 from .model import Equilibrium, Fold, Model, SCurve
+from .paper import reproduce
+from .sweep import SweepResult
 from .params import ModelAssumptionWarning, Params
 from .presets import calibrate, paper_model, paper_params
 
 __all__ = ["Params", "ModelAssumptionWarning", "Model", "Equilibrium", "Fold", "SCurve",
-           "elastica", "paper_model", "paper_params", "calibrate"]
+           "elastica", "paper_model", "paper_params", "calibrate", "Prescribed", "Driven",
+           "SimulationResult", "sweep", "SweepResult", "reproduce", "config"]
 __version__ = "0.1.0"

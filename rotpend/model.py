@@ -351,7 +351,10 @@ class Model:
             elif dg[k] * dg[k + 1] < 0:
                 # an extremum of g inside: find it, look for a root pair (both ends on
                 # the same side of zero, or one end exactly at a root)
-                e = brentq(dgfun, a, b, xtol=1e-15, rtol=8.9e-16, maxiter=200)
+                try:
+                    e = brentq(dgfun, a, b, xtol=1e-15, rtol=8.9e-16, maxiter=200)
+                except ValueError:  # the slope's sign change did not survive re-evaluation
+                    continue
                 ge = gfun(e)
                 ref = g[k + 1] if g[k] == 0.0 else g[k]
                 if ge == 0.0 or ge * ref < 0:
@@ -365,7 +368,11 @@ class Model:
             roots.append(grid[-1])
         for a, b in brackets:
             guess[0] = Q[min(np.searchsorted(grid, a), len(grid) - 1)]
-            roots.append((brentq(gfun, a, b, xtol=1e-15, rtol=8.9e-16, maxiter=200), guess[0]))
+            try:
+                roots.append((brentq(gfun, a, b, xtol=1e-15, rtol=8.9e-16, maxiter=200), guess[0]))
+            except ValueError:
+                # no sign change on re-evaluation: a (near) double root at a fold
+                roots.append((0.5 * (a + b), guess[0]))
         eqs = []
         res = np.empty(self._nres)
         for r, gs in [(r, Q[max(np.searchsorted(grid, r) - 1, 0)]) if np.isscalar(r) else r
