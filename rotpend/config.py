@@ -32,6 +32,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .model import ACCURACY
 from .params import Params
 from .presets import PAPER, PAPER_THICKNESS
 
@@ -48,19 +49,8 @@ class ConfigError(ValueError):
 BASIS_NAMES = ("buckling", "cantilever", "loaded")
 
 
-def _preset_nodes():
-    """Quadrature nodes of the paper preset: the default of presets.paper_model."""
-    import inspect
-
-    from .presets import paper_model
-    try:
-        return int(inspect.signature(paper_model).parameters["nodes"].default)
-    except (KeyError, TypeError, ValueError):  # pragma: no cover
-        return 64
-
-
 #: Default number of Gauss-Legendre nodes (the paper preset's, presets.paper_model).
-DEFAULT_NODES = _preset_nodes()
+DEFAULT_NODES = ACCURACY["default"]["nodes"]
 #: The paper model's keyword arguments of rotpend.Model.
 PAPER_MODEL = {"basis": "buckling", "modes": 1, "nodes": DEFAULT_NODES, "beam_gravity": False}
 #: Mode counts with generated kernels (statics; dynamics need a "driven"/"prescribed" scene).

@@ -1516,7 +1516,7 @@ def _check_driven_mass(st, ctx, q0, th0):
 
 
 def simulate(model, t_end, q0, qdot0=0.0, *, theta=None, hub=None, theta_dot0=None,
-             method="DOP853", formulation=None, rtol=1e-8, atol=1e-10, t_eval=None,
+             method="DOP853", formulation=None, rtol=None, atol=None, t_eval=None,
              max_step=np.inf, first_step=None, dense_output=True, detect_switch=None,
              stop_on_settle=False, max_steps=1_000_000, stiffness_check=None,
              project=True):
@@ -1550,7 +1550,8 @@ def simulate(model, t_end, q0, qdot0=0.0, *, theta=None, hub=None, theta_dot0=No
         hook: a multiplier run there is not projected and drifts; the drift is
         reported in ``constraint_residual``).
     rtol, atol : float
-        Tolerances (rtol in [100 eps, 0.1], atol > 0).
+        Tolerances (rtol in [100 eps, 0.1], atol > 0); default: the model's accuracy
+        level (Model(..., accuracy="fast"|"default"|"fine"): 1e-6/1e-8, 1e-8/1e-10, 1e-11/1e-13).
     t_eval : array_like, optional
         Output times within [0, t_end], increasing (dense output).
     max_step, first_step : float, optional
@@ -1583,6 +1584,8 @@ def simulate(model, t_end, q0, qdot0=0.0, *, theta=None, hub=None, theta_dot0=No
     _check_model(model)
     formulation = _default_formulation(formulation, method)
     t_end = _real("t_end", t_end, low=0.0, low_open=True)
+    rtol = model.rtol if rtol is None else rtol
+    atol = model.atol if atol is None else atol
     rtol, atol, max_step, first_step = _check_common(method, formulation, rtol, atol,
                                                      max_step, first_step, max_steps)
     n = model.modes
@@ -1810,7 +1813,7 @@ def _ic_array(name, v, n, m=None):
 
 
 def simulate_many(model, t_end, q0s, qdot0s=0.0, *, theta=None, hub=None, theta_dot0=None,
-                  method="DOP853", formulation=None, rtol=1e-8, atol=1e-10,
+                  method="DOP853", formulation=None, rtol=None, atol=None,
                   max_step=np.inf, first_step=None, detect_switch=None,
                   stop_on_settle=False, max_steps=1_000_000, project=True,
                   stiffness_check=None):
@@ -1833,6 +1836,8 @@ def simulate_many(model, t_end, q0s, qdot0s=0.0, *, theta=None, hub=None, theta_
     _check_model(model)
     formulation = _default_formulation(formulation, method)
     t_end = _real("t_end", t_end, low=0.0, low_open=True)
+    rtol = model.rtol if rtol is None else rtol
+    atol = model.atol if atol is None else atol
     rtol, atol, max_step, first_step = _check_common(method, formulation, rtol, atol,
                                                      max_step, first_step, max_steps)
     n = model.modes

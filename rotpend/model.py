@@ -26,6 +26,16 @@ __all__ = ["Model", "Equilibrium", "SCurve", "Fold", "ELASTICA_FOLD_BACK_RATIO",
 ELASTICA_FOLD_BACK_RATIO = (2 * 1.8540746773013719 / math.pi) ** 2
 MIN_RELIABLE_NODES = 4
 
+# The accuracy knob (docs/accuracy-speed.md, docs/accuracy-dynamics.md): Gauss-Legendre
+# nodes for every integral and the integrator tolerances, chosen from measured Pareto
+# fronts. The number of modes is not part of it: it changes the model (and the paper
+# preset is calibrated with one mode), so it stays an explicit choice.
+ACCURACY = {
+    "fast": {"nodes": 8, "rtol": 1e-6, "atol": 1e-8},
+    "default": {"nodes": 16, "rtol": 1e-8, "atol": 1e-10},
+    "fine": {"nodes": 32, "rtol": 1e-11, "atol": 1e-13},
+}
+
 
 class AccuracyWarning(UserWarning):
     """A discretisation too coarse to trust (too few quadrature nodes)."""
@@ -121,24 +131,35 @@ class Model:
         Mode shapes (rotpend.modes). The paper preset uses "buckling".
     modes : int
         Number of assumed modes n (static scenes exist for 1, 2, 3, 4, 6, 8).
-    nodes : int
-        Gauss-Legendre nodes for the integrals over [0, eta_A] (1..512).
+    nodes : int, optional
+        Gauss-Legendre nodes for the integrals over [0, eta_A] (1..512); default from
+        ``accuracy``.
+    accuracy : {"fast", "default", "fine"}
+        One knob for speed vs accuracy: picks ``nodes`` (unless given) and the default
+        integrator tolerances ``rtol``/``atol`` of :meth:`simulate` (see ACCURACY and
+        docs/accuracy-speed.md for what each level costs and guarantees).
     beam_gravity : bool
         Model the beam's own weight (the paper's appendix omits it; model-notes 3).
     kbar, beta_L : optional
         Parameters of the "loaded" basis.
     """
 
-    def __init__(self, params: Params, basis="buckling", modes=1, nodes=32,
-                 beam_gravity=False, kbar=None, beta_L=None):
+    def __init__(self, params: Params, basis="buckling", modes=1, nodes=None,
+                 beam_gravity=False, kbar=None, beta_L=None, accuracy="default"):
         if not isinstance(params, Params):
             raise ValueError(f"params must be a rotpend.Params, got {type(params).__name__}")
         if basis not in BASES:
             raise ValueError(f"basis must be one of {sorted(BASES)}, got {basis!r}")
         self.params = params
         self.basis = basis
+        if accuracy not in ACCURACY:
+            raise ValueError(f"accuracy must be one of {list(ACCURACY)}, got {accuracy!r}")
+        self.accuracy = accuracy
+        self.rtol = ACCURACY[accuracy]["rtol"]
+        self.atol = ACCURACY[accuracy]["atol"]
         self.modes = _check_int("modes", modes, 1, 20)
-        self.nodes = _check_int("nodes", nodes, 1, 512)
+        self.nodes = _check_int("nodes", ACCURACY[accuracy]["nodes"] if nodes is None else nodes,
+                                1, 512)
         self.beam_gravity = bool(beam_gravity)
         self._code, self._bpar = basis_parameters(basis, self.modes, kbar=kbar, beta_L=beta_L)
         self._static = load_scene("static", self.modes, self.beam_gravity)
@@ -174,11 +195,12 @@ class Model:
     def with_params(self, params: Params) -> "Model":
         """The same discretisation for other parameters."""
         return Model(params, self.basis, self.modes, self.nodes, self.beam_gravity,
-                     **self._basis_kw())
+                     accuracy=self.accuracy, **self._basis_kw())
 
     def __repr__(self):
         return (f"Model(basis={self.basis!r}, modes={self.modes}, nodes={self.nodes}, "
-                f"beam_gravity={self.beam_gravity}, M/M_cr={self.params.load_ratio:.4g})")
+                f"beam_gravity={self.beam_gravity}, accuracy={self.accuracy!r}, "
+                f"M/M_cr={self.params.load_ratio:.4g})")
 
     def _q(self, q):
         q = np.atleast_1d(np.asarray(q, dtype=np.float64))

@@ -109,18 +109,18 @@ def paper_params() -> Params:
     return _strip(PAPER_THICKNESS)
 
 
-def paper_model(nodes=16, **kw):
+def paper_model(nodes=None, accuracy="default", **kw):
     """The paper's model: paper_params(), buckling basis, one mode, beam gravity off.
 
-    16 Gauss-Legendre nodes: theta_0 is converged there to 1e-12 deg (the calibration
-    itself used 64; see docs/accuracy-speed.md).
+    ``accuracy="default"`` means 16 Gauss-Legendre nodes: theta_0 is converged there to
+    1e-12 deg (the calibration itself used 64; see docs/accuracy-speed.md).
     """
     from .model import Model
 
     kw.setdefault("basis", "buckling")
     kw.setdefault("modes", 1)
     kw.setdefault("beam_gravity", False)
-    return Model(paper_params(), nodes=nodes, **kw)
+    return Model(paper_params(), nodes=nodes, accuracy=accuracy, **kw)
 
 
 # calibrate(math.radians(2.03)) -> thickness [m] (reproduce: tests/test_presets.py)

@@ -174,3 +174,15 @@ def test_hypothesis_equilibria_satisfy_conditions(ratio, frac, R, L):
         d = m.reduced(e.q, th)
         assert d["eta_A"] == pytest.approx(e.eta_A, rel=1e-13)
         assert 0 < e.eta_A <= L
+
+
+def test_accuracy_knob():
+    from rotpend.model import ACCURACY
+    for level, cfg in ACCURACY.items():
+        m = paper_model(accuracy=level)
+        assert m.nodes == cfg["nodes"] and m.rtol == cfg["rtol"] and m.accuracy == level
+        # every level keeps theta_0 within what docs/accuracy-speed.md promises (1e-6 deg)
+        assert math.degrees(m.critical_angle()) == pytest.approx(2.03, abs=1e-6)
+    assert paper_model(accuracy="fast", nodes=64).nodes == 64  # explicit nodes win
+    with pytest.raises(ValueError, match="accuracy"):
+        paper_model(accuracy="best")
