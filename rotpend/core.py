@@ -89,13 +89,16 @@ def make_ctx(par, code, bpar, n, nodes, nx, nout, c_q=0.0, c_theta=0.0):
     return ctx
 
 
-@njit(cache=True)
-def views(ctx):
-    """Views into a context: (par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch)."""
+@njit(cache=True, inline="always")
+def geometry(ctx):
+    """The arrays a kernel call needs: (par, bpar, xi, wi, eta, wts, B, tip3, tip, out).
+
+    ``tip3`` and ``tip`` are two views of the same tip values, shaped (4, 1, n) for
+    :func:`rotpend.modes.eval_modes` and (4, n) for the kernels. Inlined, so that hot
+    loops build these views once (each view is a reference-counted object)."""
     n = int(ctx[H_N])
     N = int(ctx[H_NODES])
     nb = int(ctx[H_NB])
-    nx = int(ctx[H_NX])
     nout = int(ctx[H_NOUT])
     o = HDR
     par = ctx[o:o + NPAR]
@@ -112,10 +115,23 @@ def views(ctx):
     o += N
     B = ctx[o:o + 3 * N * n].reshape((3, N, n))
     o += 3 * N * n
+    tip3 = ctx[o:o + 4 * n].reshape((4, 1, n))
     tip = ctx[o:o + 4 * n].reshape((4, n))
     o += 4 * n
     out = ctx[o:o + nout]
-    o += nout
+    return par, bpar, xi, wi, eta, wts, B, tip3, tip, out
+
+
+@njit(cache=True)
+def views(ctx):
+    """Views into a context: (par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch)."""
+    par, bpar, xi, wi, eta, wts, B, tip3, tip, out = geometry(ctx)
+    n = int(ctx[H_N])
+    N = int(ctx[H_NODES])
+    nb = int(ctx[H_NB])
+    nx = int(ctx[H_NX])
+    nout = int(ctx[H_NOUT])
+    o = HDR + NPAR + nb + 4 * N + 3 * N * n + 4 * n + nout
     x = ctx[o:o + nx]
     o += nx
     xd = ctx[o:o + nx]
@@ -124,41 +140,52 @@ def views(ctx):
     return par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch
 
 
-@njit(cache=True)
-def _fill_nodes(ctx, eA, par, bpar, xi, wi, eta, wts, B, tip, scratch):
+@njit(cache=True, inline="always")
+def fill_nodes(ctx, g, pt, eA):
+    """Map the quadrature rule to [0, eA] and evaluate the mode shapes at the nodes and
+    at the tip. g: the tuple of :func:`geometry`; pt: a 1-element scratch array."""
+    par, bpar, xi, wi, eta, wts, B, tip3, tip, out = g
     n = int(ctx[H_N])
-    code = int(ctx[H_CODE])
-    L = par[P_L]
     h = 0.5 * eA
     for k in range(xi.shape[0]):
         eta[k] = h * (1.0 + xi[k])
         wts[k] = h * wi[k]
+    code = int(ctx[H_CODE])
+    L = par[P_L]
     eval_modes(code, bpar, L, n, eta, B)
-    scratch[0] = eA
-    eval_modes(code, bpar, L, n, scratch[0:1], tip.reshape((4, 1, n)))
+    pt[0] = eA
+    eval_modes(code, bpar, L, n, pt, tip3)
+
+
+@njit(cache=True)
+def _scratch_pt(ctx):
+    n = int(ctx[H_N])
+    N = int(ctx[H_NODES])
+    o = (HDR + NPAR + int(ctx[H_NB]) + 4 * N + 3 * N * n + 4 * n + int(ctx[H_NOUT])
+         + 2 * int(ctx[H_NX]))
+    return ctx[o:o + 1]
 
 
 @njit(cache=True)
 def set_nodes(ctx, eA):
     """Map the quadrature rule to [0, eA] and evaluate the mode shapes there."""
-    par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch = views(ctx)
-    _fill_nodes(ctx, eA, par, bpar, xi, wi, eta, wts, B, tip, scratch)
+    fill_nodes(ctx, geometry(ctx), _scratch_pt(ctx), eA)
 
 
 @njit(cache=True)
 def call(kern, ctx, x, xd, out):
     """Evaluate one generated kernel at (x, xd) into out (nodes set from x[n] = eta_A)."""
-    par, bpar, xi, wi, eta, wts, B, tip, _o, _x, _xd, scratch = views(ctx)
+    g = geometry(ctx)
     n = int(ctx[H_N])
-    _fill_nodes(ctx, x[n], par, bpar, xi, wi, eta, wts, B, tip, scratch)
-    kern(x, xd, par, eta, wts, B, tip, out)
+    fill_nodes(ctx, g, _scratch_pt(ctx), x[n])
+    kern(x, xd, g[0], g[4], g[5], g[6], g[8], out)
 
 
 @njit(cache=True)
 def call_same_nodes(kern, ctx, x, xd, out):
     """Like :func:`call` but reuses the nodes of the previous call (same eta_A)."""
-    par, bpar, xi, wi, eta, wts, B, tip, _o, _x, _xd, scratch = views(ctx)
-    kern(x, xd, par, eta, wts, B, tip, out)
+    g = geometry(ctx)
+    kern(x, xd, g[0], g[4], g[5], g[6], g[8], out)
 
 
 @njit(cache=True)

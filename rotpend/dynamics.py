@@ -66,14 +66,12 @@ from .core import (
     H_HUB0,
     H_HUB1,
     H_N,
-    H_NB,
-    H_NODES,
     H_NOUT,
-    NPAR,
     P_L,
     P_THETA,
+    fill_nodes,
+    geometry,
     make_ctx,
-    views,
 )
 from .linalg import solve_inplace
 from .modes import eval_modes
@@ -251,73 +249,10 @@ def _dyn_offsets(n, kind):
 
 
 @njit(cache=True, inline="always")
-def _geo(ctx):
-    """The context arrays the hot paths need: (par, bpar, xi, wi, eta, wts, B, tip3,
-    tip, out), with the layout of :func:`rotpend.core.views` (a subset of it, computed
-    inline: ``views`` builds twelve reference-counted array views per call, and
-    ``core.call`` builds them twice, which cost more than the kernel evaluation itself
-    here). :class:`_Setup` checks that both layouts agree."""
-    n = int(ctx[H_N])
-    N = int(ctx[H_NODES])
-    nb = int(ctx[H_NB])
-    nout = int(ctx[H_NOUT])
-    o = HDR
-    par = ctx[o:o + NPAR]
-    o += NPAR
-    bpar = ctx[o:o + nb]
-    o += nb
-    xi = ctx[o:o + N]
-    o += N
-    wi = ctx[o:o + N]
-    o += N
-    eta = ctx[o:o + N]
-    o += N
-    wts = ctx[o:o + N]
-    o += N
-    B = ctx[o:o + 3 * N * n].reshape((3, N, n))
-    o += 3 * N * n
-    tip3 = ctx[o:o + 4 * n].reshape((4, 1, n))
-    tip = ctx[o:o + 4 * n].reshape((4, n))
-    o += 4 * n
-    out = ctx[o:o + nout]
-    return par, bpar, xi, wi, eta, wts, B, tip3, tip, out
-
-
-@njit(cache=True)
-def geo_offsets_check(ctx):
-    """max |_geo(ctx) - core.views(ctx)| over the shared arrays (0 when the layouts
-    agree; fill ctx with distinct values first)."""
-    par, bpar, xi, wi, eta, wts, B, tip3, tip, out = _geo(ctx)
-    v = views(ctx)
-    d = 0.0
-    d = max(d, np.max(np.abs(par - v[0])))
-    if bpar.shape[0] > 0:
-        d = max(d, np.max(np.abs(bpar - v[1])))
-    d = max(d, np.max(np.abs(xi - v[2])))
-    d = max(d, np.max(np.abs(wi - v[3])))
-    d = max(d, np.max(np.abs(eta - v[4])))
-    d = max(d, np.max(np.abs(wts - v[5])))
-    d = max(d, np.max(np.abs(B - v[6])))
-    d = max(d, np.max(np.abs(tip - v[7])))
-    d = max(d, np.max(np.abs(out - v[8])))
-    return d
-
-
-@njit(cache=True, inline="always")
 def _nodes(ctx, g, pt, eA):
-    """Gauss-Legendre nodes mapped to [0, eA] and the mode shapes there and at the tip
-    (what rotpend.core.set_nodes does); records eA in the workspace (W_ENODES)."""
-    par, bpar, xi, wi, eta, wts, B, tip3, tip, out = g
-    n = int(ctx[H_N])
-    h = 0.5 * eA
-    for k in range(xi.shape[0]):
-        eta[k] = h * (1.0 + xi[k])
-        wts[k] = h * wi[k]
-    code = int(ctx[H_CODE])
-    L = par[P_L]
-    eval_modes(code, bpar, L, n, eta, B)
-    pt[0] = eA
-    eval_modes(code, bpar, L, n, pt, tip3)
+    """Nodes and mode shapes for eA (rotpend.core.fill_nodes); records eA in the
+    workspace (W_ENODES)."""
+    fill_nodes(ctx, g, pt, eA)
     ctx[int(ctx[H_WOFF]) + W_ENODES] = eA
 
 
@@ -445,7 +380,7 @@ def _embedded(ka, kb, t, y, ctx, dydt):
     kernel_a: the eta_A kernel (``constraint``; for the prescribed hub the ``dynamics``
     kernel, which also holds F and A); kernel_b: ``dynamics`` (prescribed: ``torque``).
     """
-    g = _geo(ctx)
+    g = geometry(ctx)
     par = g[0]
     out = g[9]
     n = int(ctx[H_N])
@@ -593,7 +528,7 @@ def _multiplier(ka, kb, t, y, ctx, dydt):
     """Multiplier (index-1 KKT) formulation: y = (q, eta_A, [theta], qd, eta_A_d,
     [theta_dot], W_d, [W]). kernel_a: ``constraint`` (prescribed: ``dynamics``),
     kernel_b: ``dynamics`` (prescribed: ``torque``)."""
-    g = _geo(ctx)
+    g = geometry(ctx)
     par = g[0]
     out = g[9]
     n = int(ctx[H_N])
@@ -688,7 +623,7 @@ def post_project(kernel_a, kernel_b, t, y, ctx):
     and theta are left untouched). The eta_A solve uses the local rule of
     :func:`_eta_local` from the current nodes (those of the last stage), falling back
     to Newton on the main nodes."""
-    g = _geo(ctx)
+    g = geometry(ctx)
     out = g[9]
     n = int(ctx[H_N])
     kind = int(ctx[H_KIND])
@@ -745,7 +680,7 @@ def initial_state(ka, kb, ken, ctx, q0, qd0, th0, thd0, y0):
     """Consistent initial state y0 (eta_A solving F = 0, eta_A_d = -A_q . qd / A_eta,
     integrals 0) for the formulation in the context. Stores and returns E(0) = T + U [J]
     (``ken``: the scene's ``energy`` kernel) and resets the eta_A warm start."""
-    g = _geo(ctx)
+    g = geometry(ctx)
     par = g[0]
     out = g[9]
     n = int(ctx[H_N])
@@ -813,7 +748,7 @@ def outputs_many(rhs, ka, kb, kc, ken, T, Y, ctx, RES):
     Tip position (model-notes): (R + eta_A) e_n + zeta_A e_t with e_n = (sin th,
     cos th), e_t = (cos th, -sin th), zeta_A = sum_i phi_i(eta_A) q_i.
     """
-    g = _geo(ctx)
+    g = geometry(ctx)
     par = g[0]
     tip = g[8]
     out = g[9]
@@ -1208,11 +1143,6 @@ class _Setup:
             self.rhs = rhs_multiplier
             self.post = post_project
         ctx[H_IW] = nm
-        probe = np.arange(1.0, ctx.shape[0] + 1.0)
-        probe[:HDR] = ctx[:HDR]
-        if geo_offsets_check(probe) != 0.0:
-            raise RuntimeError("rotpend.dynamics._geo disagrees with rotpend.core.views "
-                               "about the context layout; update _geo")
         self.nmech = nm
         self.ny = nm + (1 if kind == KIND_LOCKED else 2)
         self.ctx = ctx

@@ -303,7 +303,6 @@ def fold_on_branch(ks, kc, ctx, qa, qb, q, theta, res):
     q[0] = qa
     th = branch_point(ks, kc, ctx, q, theta, res, 40)
     fa = res[R_DET]
-    qsave = q.copy()
     q[0] = qb
     thb = branch_point(ks, kc, ctx, q, th, res, 40)
     fb = res[R_DET]
