@@ -11,7 +11,6 @@ all quantities SI throughout the API.
 [True, False, True]
 """
 from . import config, elastica, sweep
-from .dynamics import Driven, Prescribed, SimulationResult
 from .model import Equilibrium, Fold, Model, SCurve
 from .paper import reproduce
 from .sweep import SweepResult
@@ -22,3 +21,14 @@ __all__ = ["Params", "ModelAssumptionWarning", "Model", "Equilibrium", "Fold", "
            "elastica", "paper_model", "paper_params", "calibrate", "Prescribed", "Driven",
            "SimulationResult", "sweep", "SweepResult", "reproduce", "config"]
 __version__ = "0.1.0"
+
+_DYNAMICS = ("Driven", "Prescribed", "SimulationResult")
+
+
+def __getattr__(name):
+    # The dynamics module compiles its Numba functions on import (a cold cache costs
+    # ~25 s); import it only when a dynamics name is used (PEP 562).
+    if name in _DYNAMICS:
+        from . import dynamics
+        return getattr(dynamics, name)
+    raise AttributeError(f"module 'rotpend' has no attribute {name!r}")

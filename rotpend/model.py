@@ -168,12 +168,15 @@ class Model:
         self._nres = sc.res_size(self.modes)
         self._ctx = self._make_ctx(len(self._static.OUTPUTS["statics"]), self.modes + 1)
         self._qmax = None
-        if self.nodes < MIN_RELIABLE_NODES:
+        min_nodes = max(MIN_RELIABLE_NODES, math.ceil(1.5 * self.modes + 4)) if self.modes > 1 \
+            else MIN_RELIABLE_NODES
+        if self.nodes < min_nodes:
             warnings.warn(
-                f"nodes = {self.nodes}: with fewer than {MIN_RELIABLE_NODES} Gauss-Legendre nodes "
-                "the integrals over the beam are not resolved and the equilibria can be "
-                "qualitatively wrong (missing or spurious); use nodes >= 8 "
-                "(see docs/accuracy-speed.md)", AccuracyWarning, stacklevel=2)
+                f"nodes = {self.nodes}: with fewer than {min_nodes} Gauss-Legendre nodes for "
+                f"{self.modes} mode(s) the integrals over the beam are not resolved and the "
+                "equilibria can be inaccurate or qualitatively wrong (missing or spurious); "
+                "use nodes >= 8 for one mode, more for more modes (docs/accuracy-speed.md)",
+                AccuracyWarning, stacklevel=2)
         if params.load_ratio > ELASTICA_FOLD_BACK_RATIO and not self.beam_gravity:
             warnings.warn(
                 f"M / M_cr = {params.load_ratio:.4g} > {ELASTICA_FOLD_BACK_RATIO:.4f}: the exact "
@@ -244,23 +247,29 @@ class Model:
     MAX_TIP_TANGENT = math.radians(80.0)
 
     def _q1_range(self):
-        """|q_1| range of the scans: up to where the tip tangent (relative to e_n) of the
-        single-mode shape q = (q_1, 0, ..) reaches 80 deg. The eta-parametrised beam
-        cannot fold back past 90 deg (model-notes), so nothing physical lies beyond.
-        Computed once per model."""
+        """|q_1| range of the scans: the extent of the branch of equilibria (every
+        equilibrium at any hub angle lies on it), with a 5 % margin, and at most where
+        the tip tangent (relative to e_n) of q = (q_1, 0, ..) reaches 80 deg: the
+        eta-parametrised beam cannot fold back past 90 deg (model-notes). Computed once
+        per model."""
         if self._qmax is None:
             wmax = 1.0 / math.cos(self.MAX_TIP_TANGENT)
-            self._qmax = sc.q1_range(self._ks, self._kc, self._ctx, self.modes, wmax)
+            qt = sc.q1_range(self._ks, self._kc, self._ctx, self.modes, wmax)
+            ext = max(sc.branch_extent(self._ks, self._kc, self._ctx, self.modes, qt, s)
+                      for s in (-1.0, 1.0))
+            self._qmax = min(qt, 1.05 * ext)
         return self._qmax
 
-    def _grid(self, qm, npts):
+    def _grid(self, qm, npts, tiny=True):
         """q_1 grid on [-qm, qm], denser near 0 (where the branch turns fastest), with
         extra points at qm * 10^-k (k = 2..9) so that the equilibria of loads barely
         above critical (amplitudes ~ sqrt(M/M_cr - 1)) are resolved."""
         u = np.linspace(-1.0, 1.0, npts)
         g = qm * np.sinh(3.0 * u) / math.sinh(3.0)
-        tiny = qm * 10.0 ** -np.arange(2.0, 10.0)
-        return np.unique(np.r_[g, tiny, -tiny, 0.0])
+        if not tiny:
+            return np.unique(np.r_[g, 0.0])
+        t = qm * 10.0 ** -np.arange(2.0, 10.0)
+        return np.unique(np.r_[g, t, -t, 0.0])
 
     # ------------------------------------------------------------------ statics API
     def potential(self, q, theta):
@@ -347,7 +356,14 @@ class Model:
         qm = self._q1_range()
         grid = self._grid(qm, npts)
         npts = len(grid)
-        Q, g, dg, ok = self._scan(grid, theta)
+        # scan outwards from q_1 = 0 (where the other modes' guess 0 is good) both ways
+        i0 = int(np.searchsorted(grid, 0.0))
+        Ql, gl, dgl, okl = self._scan(grid[i0::-1], theta)
+        Qr, gr, dgr, okr = self._scan(grid[i0:], theta)
+        Q = np.vstack([Ql[::-1], Qr[1:]])
+        g = np.r_[gl[::-1], gr[1:]]
+        dg = np.r_[dgl[::-1], dgr[1:]]
+        ok = np.r_[okl[::-1], okr[1:]]
 
         guess = [Q[0]]
 
@@ -405,6 +421,15 @@ class Model:
             if not any(np.allclose(eq.q, e.q, atol=1e-12, rtol=1e-9) for e in eqs):
                 eqs.append(eq)
         eqs.sort(key=lambda e: e.zeta_A)
+        stopped = not (okl[-1] and okr[-1])
+        if len(eqs) % 2 == 0 and not any(abs(e.hessian_eigenvalues).min() < 1e-9 * self._energy_scale()
+                                        for e in eqs):
+            # away from a fold the count is odd (dV/dq_1 has opposite signs at the ends)
+            warnings.warn(
+                f"equilibria at theta = {theta:.6g} rad may be incomplete: found {len(eqs)} "
+                f"(an even count away from a fold){'; the scan along q_1 stopped early' if stopped else ''}. "
+                f"With modes={self.modes} the branch need not be monotone in q_1; "
+                "compare with fewer modes or rotpend.elastica.", AccuracyWarning, stacklevel=2)
         return eqs
 
     def scurve(self, theta_min=-math.pi / 2, theta_max=math.pi / 2, npts=2001, q_max=None):
@@ -424,9 +449,9 @@ class Model:
             raise ValueError(f"theta_min must be < theta_max, got {theta_min} and {theta_max}")
         npts = _check_int("npts", npts, 3, 10**7)
         qm = self._q1_range() if q_max is None else check_real("q_max", q_max, low=0, low_open=True)
-        grid = self._grid(qm, npts)
+        grid = self._grid(qm, npts, tiny=False)
         # follow from q1 = 0 outwards in both directions (theta near 0 there)
-        mid = npts // 2
+        mid = int(np.searchsorted(grid, 0.0))
         parts = []
         for sl in (grid[mid::-1], grid[mid:]):
             Q = np.zeros((len(sl), self.modes)); Q[:, 0] = sl

@@ -142,6 +142,8 @@ def slow_point(ks, kc, ctx, q, theta, res, maxit):
         big = 0.0
         for i in range(m):
             big = max(big, abs(r[i]))
+        if big <= 1e-13 and err <= 1e-12 * scale:
+            return True  # converged to rounding (ill-conditioned Hessian, many modes)
         t = 1.0 if big <= 0.25 else 0.25 / big
         for i in range(m):
             qs[i] = q[1 + i]
@@ -203,6 +205,11 @@ def branch_point(ks, kc, ctx, q, theta, res, maxit):
             return th
         if not solve_inplace(J, r):
             return np.nan
+        big = 0.0
+        for j in range(n):
+            big = max(big, abs(r[j]))
+        if big <= 1e-13 and err <= 1e-12 * scale:
+            return th  # converged to rounding (ill-conditioned Hessian, many modes)
         for j in range(n - 1):
             q[1 + j] += r[j]
         step = r[n - 1]
@@ -233,6 +240,14 @@ def scan(ks, kc, ctx, Q, theta, g, dg, ok, eA):
         dg[k] = slow_slope(res, n)
         ok[k] = 1.0 if good else 0.0
         eA[k] = res[R_EA]
+        if not good:
+            # the slow curve ended (or Newton lost it): a diverged point must not seed
+            # the next ones; the rest of this sweep is marked invalid
+            for j in range(k + 1, Q.shape[0]):
+                ok[j] = 0.0
+                g[j] = np.nan
+                dg[j] = np.nan
+            break
 
 
 @njit(int64(KernelType, KernelType, A1, A1, float64, A1, int64), cache=True)
@@ -256,6 +271,11 @@ def newton_eq(ks, kc, ctx, q, theta, res, maxit):
             return it
         if not solve_inplace(J, r):
             return -1
+        big = 0.0
+        for i in range(n):
+            big = max(big, abs(r[i]))
+        if big <= 1e-13 and err <= 1e-12 * scale:
+            return it
         t = 1.0
         for ls in range(30):
             for i in range(n):
@@ -284,14 +304,17 @@ def branch(ks, kc, ctx, Q, TH, RES, ok):
     for k in range(Q.shape[0]):
         q[0] = Q[k, 0]
         t = branch_point(ks, kc, ctx, q, th, RES[k], 40)
-        if np.isfinite(t):
-            th = t
-            ok[k] = 1.0
-        else:
-            ok[k] = 0.0
         TH[k] = t
         for i in range(n):
             Q[k, i] = q[i]
+        if np.isfinite(t):
+            th = t
+            ok[k] = 1.0
+        else:  # the branch ended: stop (a diverged point must not seed the next)
+            for j in range(k, Q.shape[0]):
+                ok[j] = 0.0
+                TH[j] = np.nan
+            break
 
 
 @njit(float64(KernelType, KernelType, A1, float64, float64, A1, float64, A1), cache=True)
@@ -429,20 +452,69 @@ def q1_range(ks, kc, ctx, n, wmax):
 
 @njit(cache=True)
 def _half_branch(ks, kc, ctx, grid, Q, TH, RES, ok):
+    """Follow the branch along grid (from q_1 = grid[0] ~ 0 outwards); stops at the
+    first point without a solution (the branch's end), marking the rest invalid."""
     n = Q.shape[1]
     q = np.zeros(n)
     th = 0.0
     for k in range(grid.shape[0]):
         q[0] = grid[k]
         t = branch_point(ks, kc, ctx, q, th, RES[k], 40)
+        TH[k] = t
+        for i in range(n):
+            Q[k, i] = q[i]
         if np.isfinite(t):
             th = t
             ok[k] = 1.0
         else:
-            ok[k] = 0.0
-        TH[k] = t
+            for j in range(k, grid.shape[0]):
+                ok[j] = 0.0
+                TH[j] = np.nan
+                Q[j, 0] = grid[j]
+            break
+
+
+@njit(float64(KernelType, KernelType, A1, int64, float64, float64), cache=True)
+def branch_extent(ks, kc, ctx, n, qmax, side):
+    """How far (|q_1|) the branch of equilibria extends on one side (side = -1 or +1),
+    at most qmax: every equilibrium at any hub angle lies on the branch, so scans need
+    not go beyond. Walks outwards in steps of qmax/40 from q_1 = 0, then bisects between
+    the last point with a solution and the first without."""
+    q = np.zeros(n)
+    res = np.empty(R_DV + 2 * n + n * n)
+    th = 0.0
+    good = 0.0
+    qs = np.zeros(n)
+    ths = 0.0
+    step = qmax / 40.0
+    bad = -1.0
+    for k in range(1, 41):
+        q[0] = side * k * step
+        t = branch_point(ks, kc, ctx, q, th, res, 40)
+        if not np.isfinite(t):
+            bad = k * step
+            break
+        th = t
+        good = k * step
         for i in range(n):
-            Q[k, i] = q[i]
+            qs[i] = q[i]
+        ths = th
+    if bad < 0:
+        return qmax
+    for it in range(20):
+        mid = 0.5 * (good + bad)
+        for i in range(n):
+            q[i] = qs[i]
+        q[0] = side * mid
+        t = branch_point(ks, kc, ctx, q, ths, res, 40)
+        if np.isfinite(t):
+            good = mid
+            for i in range(n):
+                qs[i] = q[i]
+            ths = t
+        else:
+            bad = mid
+    return bad
 
 
 @njit(int64(KernelType, KernelType, A1, int64, int64, float64, int64, A2), cache=True)

@@ -25,7 +25,9 @@ def test_just_above_critical_load(eps):
     m = _model(1 + eps)
     eqs = m.equilibria(0.0)
     assert [e.stable for e in eqs] == [True, False, True]
-    assert eqs[0].q[0] == pytest.approx(-eqs[2].q[0], rel=1e-9)
+    # the root's conditioning: dV/dq ~ eps q - c q^3 has slope ~ eps q^2 there, so a
+    # rounding-level residual moves q by ~ 1e-16 / eps relative
+    assert eqs[0].q[0] == pytest.approx(-eqs[2].q[0], rel=max(1e-9, 1e-15 / eps))
     if eps >= 1e-6:  # below, the elastica's root (theta(psi_L) ~ eps psi_L) is ill-conditioned
         ela = max(e.zeta_A for e in elastica.equilibria(m.params, 0.0))
         assert eqs[2].zeta_A == pytest.approx(ela, rel=10 * eps + 1e-5)  # pitchfork amplitude
