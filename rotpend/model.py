@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import statics_core as sc
-from .core import make_ctx
+from .core import HDR, P_M, make_ctx
 from .modes import BASES, basis_parameters
 from .params import ModelAssumptionWarning, Params, check_real
 from .scenes import load_scene
@@ -168,6 +168,7 @@ class Model:
         self._nres = sc.res_size(self.modes)
         self._ctx = self._make_ctx(len(self._static.OUTPUTS["statics"]), self.modes + 1)
         self._qmax = None
+        self._qtan = None
         min_nodes = max(MIN_RELIABLE_NODES, math.ceil(1.5 * self.modes + 4)) if self.modes > 1 \
             else MIN_RELIABLE_NODES
         if self.nodes < min_nodes:
@@ -246,15 +247,21 @@ class Model:
 
     MAX_TIP_TANGENT = math.radians(80.0)
 
-    def _q1_range(self):
-        """|q_1| range of the scans: the extent of the branch of equilibria (every
-        equilibrium at any hub angle lies on it), with a 5 % margin, and at most where
-        the tip tangent (relative to e_n) of q = (q_1, 0, ..) reaches 80 deg: the
-        eta-parametrised beam cannot fold back past 90 deg (model-notes). Computed once
-        per model."""
-        if self._qmax is None:
+    def _tangent_range(self):
+        """|q_1| where the tip tangent (relative to e_n) of q = (q_1, 0, ..) reaches
+        80 deg: the eta-parametrised beam cannot fold back past 90 deg (model-notes).
+        Depends on the geometry and basis only, not on the loads."""
+        if self._qtan is None:
             wmax = 1.0 / math.cos(self.MAX_TIP_TANGENT)
-            qt = sc.q1_range(self._ks, self._kc, self._ctx, self.modes, wmax)
+            self._qtan = sc.q1_range(self._ks, self._kc, self._ctx, self.modes, wmax)
+        return self._qtan
+
+    def _q1_range(self):
+        """|q_1| range of the equilibrium scans: the extent of the branch of equilibria
+        (every equilibrium at any hub angle lies on it) with a 5 % margin, at most the
+        80 deg tangent range. Computed once per model."""
+        if self._qmax is None:
+            qt = self._tangent_range()
             ext = max(sc.branch_extent(self._ks, self._kc, self._ctx, self.modes, qt, s)
                       for s in (-1.0, 1.0))
             self._qmax = min(qt, 1.05 * ext)
@@ -488,9 +495,14 @@ class Model:
         0: both halves; -1 / +1: the half with q_1 < 0 / > 0); each sign change of
         det(d2V/dq2) is refined on the branch (Illinois method).
         """
+        return self._folds(self._ctx, npts, side)
+
+    def _folds(self, ctx, npts, side):
         n = self.modes
         F = np.empty((8, 3 + n))
-        k = sc.find_folds(self._ks, self._kc, self._ctx, n, npts, self._q1_range(), side, F)
+        # the branch is followed until it ends, so the (load independent) tangent range
+        # is enough here
+        k = sc.find_folds(self._ks, self._kc, ctx, n, npts, self._tangent_range(), side, F)
         return sorted((Fold(theta=F[i, 0], q=F[i, 3:].copy(), eta_A=F[i, 1], zeta_A=F[i, 2])
                        for i in range(k)), key=lambda f: f.theta)
 
@@ -512,20 +524,23 @@ class Model:
         """
         if method not in ("continuation", "direct"):
             raise ValueError(f"method must be 'continuation' or 'direct', got {method!r}")
+        return self._critical_angle(self._ctx, method, npts, self.params.load_ratio)
+
+    def _critical_angle(self, ctx, method, npts, ratio):
         # by the symmetry (q, theta) -> (-q, -theta) one half of the branch carries the
         # fold at +theta_0; look there first
-        fl = [f for f in self.folds(npts, side=-1) if f.theta > 0] or \
-            [f for f in self.folds(npts, side=1) if f.theta > 0]
+        fl = [f for f in self._folds(ctx, npts, -1) if f.theta > 0] or \
+            [f for f in self._folds(ctx, npts, 1) if f.theta > 0]
         if not fl:
             raise ValueError(
-                f"no fold: M / M_cr = {self.params.load_ratio:.6g} must exceed 1 for the "
+                f"no fold: M / M_cr = {ratio:.6g} must exceed 1 for the "
                 "buckled branch (and its critical hub angle) to exist")
         f = max(fl, key=lambda f: f.theta)
         if method == "continuation":
             return float(f.theta)
         z = np.r_[f.q, f.theta] * (1 + 1e-4)
         res = np.empty(self._nres)
-        it = sc.fold_direct(self._ks, self._kc, self._ctx, z, res, 50)
+        it = sc.fold_direct(self._ks, self._kc, ctx, z, res, 50)
         if it < 0:
             raise RuntimeError("direct fold solve did not converge")
         return float(z[-1])
@@ -537,11 +552,14 @@ class Model:
         Mcr = self.params.M_cr
         for r in ratios.flat:
             check_real("ratios", r, low=1.0, low_open=True)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", ModelAssumptionWarning)
-            for i, r in enumerate(ratios.flat):
-                m = self.with_params(self.params.replace(M=r * Mcr))
-                out.flat[i] = m.critical_angle(method=method)
+        if method not in ("continuation", "direct"):
+            raise ValueError(f"method must be 'continuation' or 'direct', got {method!r}")
+        # same discretisation, only the tip mass changes: reuse this model's kernels and
+        # a copy of its context with par[M] replaced (no new Model per ratio)
+        ctx = self._ctx.copy()
+        for i, r in enumerate(ratios.flat):
+            ctx[HDR + P_M] = r * Mcr
+            out.flat[i] = self._critical_angle(ctx, method, 17, r)
         if np.max(ratios) > ELASTICA_FOLD_BACK_RATIO:
             warnings.warn(
                 f"load ratios above {ELASTICA_FOLD_BACK_RATIO:.4f}: there the exact elastica "
