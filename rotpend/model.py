@@ -31,7 +31,7 @@ MIN_RELIABLE_NODES = 4
 # fronts. The number of modes is not part of it: it changes the model (and the paper
 # preset is calibrated with one mode), so it stays an explicit choice.
 ACCURACY = {
-    "fast": {"nodes": 8, "rtol": 1e-6, "atol": 1e-8},
+    "fast": {"nodes": 12, "rtol": 1e-6, "atol": 1e-8},
     "default": {"nodes": 16, "rtol": 1e-8, "atol": 1e-10},
     "fine": {"nodes": 32, "rtol": 1e-11, "atol": 1e-13},
 }

@@ -186,3 +186,13 @@ def test_accuracy_knob():
     assert paper_model(accuracy="fast", nodes=64).nodes == 64  # explicit nodes win
     with pytest.raises(ValueError, match="accuracy"):
         paper_model(accuracy="best")
+
+
+@pytest.mark.parametrize("modes,nodes", [(3, 16), (4, 16)])
+def test_more_modes_equilibria(modes, nodes):
+    """Regression: the slow-curve scan once diverged from q_1 = -q_max for n >= 4."""
+    m = paper_model(modes=modes, nodes=nodes)
+    for deg in (0.0, 1.0):
+        eqs = m.equilibria(deg * DEG)
+        assert [e.stable for e in eqs] == [True, False, True]
+        assert all(e.residual < 1e-10 for e in eqs)
