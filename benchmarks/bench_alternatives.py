@@ -29,7 +29,6 @@ Run:  .venv/bin/python benchmarks/bench_alternatives.py
 """
 from __future__ import annotations
 
-import math
 import os
 import platform
 import statistics

@@ -875,7 +875,6 @@ def batch_driver(core, rhs, ka, kb, ken, ev, post, use_post, ctx, Q0, QD0, th0, 
         tsw = np.nan
         tset = np.nan
         if n_events == 2:
-            iw = int(c[H_IW])
             if c[H_E0] < c[H_EBAR]:
                 tset = 0.0
             for j in range(nev):

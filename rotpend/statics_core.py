@@ -322,7 +322,6 @@ def fold_on_branch(ks, kc, ctx, qa, qb, q, theta, res):
     """Refine a fold bracketed by q_1 in [qa, qb] (det of the reduced Hessian changes
     sign) with the Illinois method on det along the branch. q and theta: a branch
     point near the bracket (warm start), updated. Returns the fold's theta [rad]."""
-    n = q.shape[0]
     q[0] = qa
     th = branch_point(ks, kc, ctx, q, theta, res, 40)
     fa = res[R_DET]
