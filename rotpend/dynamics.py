@@ -373,6 +373,24 @@ def _eta_local(kern, ctx, g, x, xd, e_guess, oF, oA):
 # ----------------------------------------------------------------------------------
 # Right-hand sides
 # ----------------------------------------------------------------------------------
+@njit(cache=True, inline="always")
+def _power_terms(kb, g, x, xd, ctx, wo, oxdd, n, kind, cth, thd, tau, diss, dydt):
+    """The energy-bookkeeping rows shared by both formulations: dissipated power, the
+    hub torque (prescribed hub: tau = D_theta . x_dd + h_theta + G_theta + c_theta
+    theta_dot from the torque kernel) and the hub's power tau theta_dot."""
+    iw = int(ctx[H_IW])
+    dydt[iw] = diss
+    if kind == KIND_PRESCRIBED:
+        o2 = ctx[wo + W_OUT2:wo + W_OUT2 + int(ctx[H_NOUT])]
+        _kcall(kb, g, x, xd, o2)
+        tau = o2[n + 2] + o2[n + 3] + cth * thd
+        for c in range(n + 2):
+            tau += o2[c] * ctx[oxdd + c]
+    ctx[wo + W_TAU] = tau
+    if kind != KIND_LOCKED:
+        dydt[iw + 1] = tau * thd
+
+
 @njit(cache=True)
 def _embedded(ka, kb, t, y, ctx, dydt):
     """Embedded formulation: y = (q, [theta], qd, [theta_dot], W_d, [W]).
@@ -503,18 +521,7 @@ def _embedded(ka, kb, t, y, ctx, dydt):
     if kind == KIND_DRIVEN:
         dydt[n] = thd
         dydt[nf + n] = rr[n]
-    iw = int(ctx[H_IW])
-    dydt[iw] = diss
-    if kind == KIND_PRESCRIBED:
-        # tau = D_theta . x_dd + h_theta + G_theta + c_theta theta_dot (torque kernel)
-        o2 = ctx[wo + W_OUT2:wo + W_OUT2 + int(ctx[H_NOUT])]
-        _kcall(kb, g, x, xd, o2)
-        tau = o2[n + 2] + o2[n + 3] + cth * thd
-        for c in range(n + 2):
-            tau += o2[c] * ctx[oxdd + c]
-    ctx[wo + W_TAU] = tau
-    if kind != KIND_LOCKED:
-        dydt[iw + 1] = tau * thd
+    _power_terms(kb, g, x, xd, ctx, wo, oxdd, n, kind, cth, thd, tau, diss, dydt)
 
 
 @njit(RHS_SIG, cache=True)
@@ -597,17 +604,7 @@ def _multiplier(ka, kb, t, y, ctx, dydt):
         dydt[ns + i] = rr[i]
     for i in range(n):
         diss += cq * xd[i] * xd[i]
-    iw = int(ctx[H_IW])
-    dydt[iw] = diss
-    if kind == KIND_PRESCRIBED:
-        o2 = ctx[wo + W_OUT2:wo + W_OUT2 + int(ctx[H_NOUT])]
-        _kcall(kb, g, x, xd, o2)
-        tau = o2[n + 2] + o2[n + 3] + cth * thd
-        for c in range(n + 2):
-            tau += o2[c] * ctx[oxdd + c]
-    ctx[wo + W_TAU] = tau
-    if kind != KIND_LOCKED:
-        dydt[iw + 1] = tau * thd
+    _power_terms(kb, g, x, xd, ctx, wo, oxdd, n, kind, cth, thd, tau, diss, dydt)
 
 
 @njit(RHS_SIG, cache=True)
