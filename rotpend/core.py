@@ -188,58 +188,78 @@ def call_same_nodes(kern, ctx, x, xd, out):
     kern(x, xd, g[0], g[4], g[5], g[6], g[8], out)
 
 
+@njit(cache=True, inline="always")
+def newton_eta(kern, ctx, g, x, xd, pt, e0, oF, oA, tol):
+    """eta_A solving the length constraint F(q, eta_A) = 0 for q = x[:n] (safeguarded
+    Newton), with any kernel whose output holds F at ``oF`` and A[0..n] from ``oA`` (the
+    ``constraint`` kernel, or a ``dynamics`` kernel).
+
+    F increases with eta_A (dF/deta_A = w(eta_A) >= 1), F(0) = -L < 0 and F(L) >= 0, so
+    the root is unique and bracketed by [0, L]; Newton steps leaving the bracket are
+    replaced by bisection. e0 outside (0, L] starts from 0.9 L. Stops when |F| <= tol L
+    or the step is below rounding. On return x[n] = eta_A, and the nodes (in g) and the
+    output g[9] belong to it (it is the last evaluated point), so callers may reuse both.
+
+    Returns
+    -------
+    (eta_A [m], number of kernel evaluations)
+    """
+    par = g[0]
+    out = g[9]
+    n = int(ctx[H_N])
+    L = par[P_L]
+    lo = 0.0
+    hi = L
+    e = e0
+    if not (e > 0.0 and e <= L):
+        e = 0.9 * L
+    for it in range(100):
+        x[n] = e
+        fill_nodes(ctx, g, pt, e)
+        kern(x, xd, par, g[4], g[5], g[6], g[8], out)
+        F = out[oF]
+        if abs(F) <= tol * L:
+            return e, it + 1
+        if F > 0.0:
+            hi = e
+        else:
+            lo = e
+        en = e - F / out[oA + n]
+        if not (en > lo and en < hi):
+            en = 0.5 * (lo + hi)
+        if abs(en - e) <= 4e-16 * e:
+            return e, it + 1
+        e = en
+    return e, 100
+
+
 @njit(cache=True)
 def solve_eta(kc, ctx, q, eA0, tol):
-    """eta_A solving the length constraint F(q, eta_A) = 0 (safeguarded Newton).
+    """eta_A solving F(q, eta_A) = 0 with the scene's ``constraint`` kernel (out = F,
+    A_1..A_n, A_eta), using the context's own x, xd and output workspace
+    (:func:`newton_eta`).
 
     Parameters
     ----------
     kc : KernelType
-        The scene's ``constraint`` kernel (out = F, A_1..A_n, A_eta).
     ctx : ndarray
-        Context.
     q : ndarray (n,)
         Modal amplitudes.
     eA0 : float
-        Starting guess [m] (warm start); outside (0, L] the guess 0.9 L is used.
+        Starting guess [m] (warm start).
     tol : float
         Tolerance on |F| relative to L.
 
     Returns
     -------
     eA : float
-        Tip radial coordinate [m], in (0, L]. F is increasing in eta_A (dF/deta_A =
-        w(eta_A) >= 1), F(0) = -L < 0 and F(L) >= 0, so the root is unique and
-        bracketed by [0, L]; Newton steps leaving the bracket are replaced by bisection.
+        Tip radial coordinate [m], in (0, L].
     """
     par, bpar, xi, wi, eta, wts, B, tip, out, x, xd, scratch = views(ctx)
     n = int(ctx[H_N])
-    L = par[P_L]
     for i in range(n):
         x[i] = q[i]
     for i in range(n + 1, x.shape[0]):
         x[i] = par[P_THETA]
-    lo = 0.0
-    hi = L
-    e = eA0
-    if not (e > 0.0 and e <= L):
-        e = 0.9 * L
-    for it in range(100):
-        x[n] = e
-        call(kc, ctx, x, xd, out)
-        F = out[0]
-        dF = out[n + 1]
-        if F > 0.0:
-            hi = e
-        else:
-            lo = e
-        if abs(F) <= tol * L:
-            break
-        en = e - F / dF
-        if not (en > lo and en < hi):
-            en = 0.5 * (lo + hi)
-        if abs(en - e) <= 4e-16 * e:
-            e = en
-            break
-        e = en
+    e, nev = newton_eta(kc, ctx, geometry(ctx), x, xd, _scratch_pt(ctx), eA0, 0, 1, tol)
     return e

@@ -72,6 +72,7 @@ from .core import (
     fill_nodes,
     geometry,
     make_ctx,
+    newton_eta,
 )
 from .linalg import solve_inplace
 from .modes import eval_modes
@@ -264,43 +265,14 @@ def _kcall(kern, g, x, xd, out):
 
 @njit(cache=True)
 def _eta_newton(kern, ctx, g, x, xd, pt, e0, oF, oA):
-    """eta_A solving F(q, eta_A) = 0 for q = x[:n], by Newton safeguarded by bisection on
-    [0, L] (F increases with eta_A: dF/deta_A = w(eta_A) >= 1; F(0) = -L, F(L) >= 0).
-
-    ``kern``'s output holds F at ``oF`` and A[0..n] from ``oA`` (the ``constraint``
-    kernel, or a ``dynamics`` kernel). On return, x[n] = eta_A, and the quadrature
-    nodes and the output (g[9]) belong to the returned eta_A (it is always the last
-    evaluated point), so the caller may reuse both. Tolerance |F| <= 4e-15 L.
-    """
-    par = g[0]
-    out = g[9]
-    n = int(ctx[H_N])
-    L = par[P_L]
-    lo = 0.0
-    hi = L
-    e = e0
-    if not (e > 0.0 and e <= L):
-        e = 0.9 * L
-    tol = ETA_RTOL * L
+    """eta_A solving F(q, eta_A) = 0 for q = x[:n] (rotpend.core.newton_eta, tolerance
+    |F| <= ETA_RTOL L), counting the kernel evaluations in the workspace (W_NEWTON) and
+    recording the nodes' eta_A (W_ENODES). On return the nodes and the output (g[9])
+    belong to the returned eta_A."""
+    e, nev = newton_eta(kern, ctx, g, x, xd, pt, e0, oF, oA, ETA_RTOL)
     wo = int(ctx[H_WOFF])
-    for it in range(100):
-        x[n] = e
-        _nodes(ctx, g, pt, e)
-        _kcall(kern, g, x, xd, out)
-        ctx[wo + W_NEWTON] += 1.0
-        F = out[oF]
-        if abs(F) <= tol:
-            return e
-        if F > 0.0:
-            hi = e
-        else:
-            lo = e
-        en = e - F / out[oA + n]
-        if not (en > lo and en < hi):
-            en = 0.5 * (lo + hi)
-        if en == e:
-            return e
-        e = en
+    ctx[wo + W_NEWTON] += nev
+    ctx[wo + W_ENODES] = e
     return e
 
 
